@@ -1,0 +1,36 @@
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "status.h"
+
+static _Thread_local char errmsg[512];
+
+int shcap_error(int status, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(errmsg, sizeof errmsg, fmt, ap);
+	va_end(ap);
+	return status;
+}
+
+const char *shcap_errmsg(void)
+{
+	return errmsg;
+}
+
+const char *shcap_strerror(int status)
+{
+	switch (status) {
+	case SHCAP_OK:        return "success";
+	case SHCAP_EINVAL:    return "invalid argument";
+	case SHCAP_ENOMEM:    return "out of memory";
+	case SHCAP_EIO:       return "input/output error";
+	case SHCAP_EFORMAT:   return "not a valid shcap file";
+	case SHCAP_ENUMERIC:  return "numerical failure";
+	case SHCAP_EUNSTABLE: return "numerical instability";
+	case SHCAP_EINTR:     return "interrupted";
+	}
+	return "unknown status";
+}

@@ -1,0 +1,32 @@
+#!/bin/sh
+# Install what shcap needs to build and test when pkg-config cannot find it.
+# Debian/Ubuntu: through apt-get (as root, or with sudo). Elsewhere: name the packages.
+set -eu
+missing=""
+for pc in fftw3 gsl hdf5; do
+  pkg-config --exists "$pc" 2>/dev/null || missing="$missing $pc"
+done
+tools=""
+command -v mandoc >/dev/null 2>&1 || tools="$tools mandoc"
+command -v h5ls >/dev/null 2>&1 || tools="$tools hdf5-tools"
+command -v prove >/dev/null 2>&1 || tools="$tools perl"
+[ -z "$missing$tools" ] && exit 0
+
+if command -v apt-get >/dev/null 2>&1; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  pkgs="pkg-config libfftw3-dev libgsl-dev libhdf5-dev$tools"
+  echo "shcap: installing$missing$tools through apt-get: $pkgs" >&2
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $pkgs >/dev/null
+  exit 0
+fi
+cat >&2 <<MSG
+shcap: missing:$missing$tools
+Install the development packages for FFTW 3, GSL (>= 2.0) and serial HDF5 (>= 1.10, with
+the high-level library), plus pkg-config, mandoc and the HDF5 command-line tools, e.g.
+  Fedora:  dnf install fftw-devel gsl-devel hdf5-devel pkgconf mandoc hdf5
+  macOS:   brew install fftw gsl hdf5 pkg-config mandoc
+then run make again.
+MSG
+exit 1
