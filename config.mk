@@ -21,6 +21,6 @@ PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 HDF5_HL    = -lhdf5_hl
 
 CFLAGS    = -O2 -g -std=c11 -Wall -Wextra $(OPENMP)
-CPPFLAGS  = -D_POSIX_C_SOURCE=200809L -DSHCAP_VERSION=\"$(VERSION)\" -Ilib $(PKG_CFLAGS)
+CPPFLAGS  = -D_XOPEN_SOURCE=700 -DSHCAP_VERSION=\"$(VERSION)\" -Ilib $(PKG_CFLAGS)
 LDFLAGS   = $(OPENMP)
 LDLIBS    = $(HDF5_HL) $(PKG_LIBS) -lm

@@ -7,7 +7,6 @@
 
 #include <fftw3.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_legendre.h>
 
 #include "sht.h"
@@ -26,26 +25,31 @@ struct shcap_sht {
 /* Index of (n, m >= 0) in a Legendre table row (GSL's triangular order). */
 static inline size_t lidx(int n, int m) { return (size_t)n * (n + 1) / 2 + m; }
 
+/* Gauss-Legendre nodes by Newton's method on the three-term recurrence, in long double:
+ * GSL's glfixed weights are only ~1e-11 accurate for sizes it has no stored table for,
+ * which would put a floor under the transforms at high degree. Nodes come out in
+ * decreasing cos t, i.e. increasing t. */
 static int gauss_nodes(shcap_sht *sht)
 {
-	gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(sht->nlat);
-	int j;
+	int n = sht->nlat;
 
-	if (!t)
-		return shcap_error(SHCAP_ENOMEM, "no memory for Gauss-Legendre table");
-	for (j = 0; j < sht->nlat; j++)
-		gsl_integration_glfixed_point(-1, 1, j, &sht->x[j], &sht->w[j], t);
-	gsl_integration_glfixed_table_free(t);
-	/* order nodes by increasing t (decreasing cos t), whatever order GSL gives */
-	if (sht->nlat > 1 && sht->x[0] < sht->x[1])
-		for (j = 0; j < sht->nlat / 2; j++) {
-			int k = sht->nlat - 1 - j;
-			double tx = sht->x[j], tw = sht->w[j];
-			sht->x[j] = sht->x[k], sht->w[j] = sht->w[k];
-			sht->x[k] = tx, sht->w[k] = tw;
-		}
-	for (j = 0; j < sht->nlat; j++)
-		sht->s[j] = sqrt((1 - sht->x[j]) * (1 + sht->x[j]));
+	for (int j = 0; j < n; j++) {
+		long double x = cosl(M_PI * (j + 0.75L) / (n + 0.5L)), dp = 1, dx;
+		int it = 0;
+		do {
+			long double p0 = 1, p1 = x;
+			for (int k = 2; k <= n; k++) {
+				long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+				p0 = p1, p1 = p2;
+			}
+			dp = n * (x * p1 - p0) / (x * x - 1);
+			dx = p1 / dp;
+			x -= dx;
+		} while (fabsl(dx) > 1e-19L && ++it < 100);
+		sht->x[j] = (double)x;
+		sht->w[j] = (double)(2 / ((1 - x * x) * dp * dp));
+		sht->s[j] = (double)sqrtl((1 - x) * (1 + x));
+	}
 	return 0;
 }
 
@@ -181,6 +185,35 @@ int shcap_sht_analyse(shcap_sht *sht, const double *grid, double *coef)
 				coef[n * n + n + m] += Pv * re;
 				if (m)
 					coef[n * n + n - m] += Pv * im;
+			}
+		}
+	}
+	return 0;
+}
+
+int shcap_sht_analyse_grad_adjoint(shcap_sht *sht, const double *g, const double *h,
+                                   double *coef)
+{
+	int j, n, m, p = sht->p;
+	fftw_complex *G = sht->spec, *H = sht->spec2;
+
+	memset(coef, 0, shcap_sht_ncoef(p) * sizeof *coef);
+	for (j = 0; j < sht->nlat; j++) {
+		const double *P = sht->P + j * sht->nm, *dP = sht->dP + j * sht->nm;
+		double scale = shcap_sht_area_weight(sht, j);
+
+		fftw_execute_dft_r2c(sht->r2c, (double *)g + (size_t)j * sht->nlon, G);
+		fftw_execute_dft_r2c(sht->r2c, (double *)h + (size_t)j * sht->nlon, H);
+		for (m = 0; m <= p; m++) {
+			/* sum_k g cos = Re G, sum_k g sin = -Im G (FFTW's e^{-i m f}) */
+			double gc = creal(G[m]) * scale, gs = -cimag(G[m]) * scale;
+			double hc = creal(H[m]) * scale, hs = -cimag(H[m]) * scale;
+			for (n = m; n <= p; n++) {
+				double dPv = dP[lidx(n, m)], mPv = m * P[lidx(n, m)];
+				/* d/df of cos(m f) is -m sin, of sin(m f) is m cos */
+				coef[n * n + n + m] += dPv * gc - mPv * hs;
+				if (m)
+					coef[n * n + n - m] += dPv * gs + mPv * hc;
 			}
 		}
 	}

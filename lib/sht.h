@@ -49,6 +49,12 @@ int shcap_sht_synthesise(shcap_sht *sht, const double *coef, double *grid);
  * output may be NULL. Returns 0. */
 int shcap_sht_synthesise_grad(shcap_sht *sht, const double *coef, double *f,
                               double *f_theta, double *f_phi);
+/* Adjoint of the gradient synthesis: coef_nm = sum over nodes of area_weight *
+ * (g dY_nm/dt + h dY_nm/df), i.e. the quadrature of the integral of g dY/dt + h dY/df
+ * (exact when the integrands are band-limited to degree 2p+1). With g = v_t and
+ * h = v_f / sin t it gives the integral of v . grad_s Y_nm of a tangent field. */
+int shcap_sht_analyse_grad_adjoint(shcap_sht *sht, const double *g, const double *h,
+                                   double *coef);
 /* Coefficients of d/df of a degree-p field (exact; in and out must not alias). */
 void shcap_sht_dphi(int p, const double *coef, double *dcoef);
 /* Copy a degree-p_in field to degree p_out: truncate (filter) or zero-pad. */

@@ -1,0 +1,49 @@
+/* The scene and the right-hand side of the dynamics: the velocity of every material
+ * point of the membrane (DESIGN §2),
+ *     u(x0) = u_inf(x0, t) + 1/(8 pi Ca) int_S G(x0, x) . f(x) dS(x),
+ * u_inf = gamma(t) y e_x with gamma(t) = cos(Omega t) (1 in steady shear), G the free-space
+ * Stokeslet or Blake's wall tensor. Units: length a, time 1/gamma_max, tension Gs. */
+#ifndef SHCAP_CAPSULE_H
+#define SHCAP_CAPSULE_H
+
+#include <stddef.h>
+
+struct shcap_scene {
+	double ca;       /* capillary number mu gamma_max a / Gs, > 0 */
+	double omega;    /* Omega = omega / gamma_max >= 0; 0 is steady shear */
+	int wall;        /* 1: plane wall at y = 0, 0: unbounded */
+	int law;         /* enum shcap_membrane_law */
+	double skalak_c; /* Skalak area-dilation parameter C (Skalak law only) */
+};
+
+/* Background shear rate gamma(t) / gamma_max. */
+double shcap_scene_shear(const struct shcap_scene *scene, double t);
+
+typedef struct shcap_capsule shcap_capsule;
+
+/* Capsule of surface degree p, fine degree q, reference shape ref_coef (3 x (p+1)^2) in
+ * the given scene (copied). NULL with shcap_errmsg() on failure. */
+shcap_capsule *shcap_capsule_alloc(int p, int q, const double *ref_coef,
+                                   const struct shcap_scene *scene);
+void shcap_capsule_free(shcap_capsule *c);
+
+/* dx/dt at time t: u_coef (3 x (p+1)^2) from the position x_coef (3 x (p+1)^2).
+ * Returns 0, or SHCAP_ENUMERIC when the surface degenerates or a value is not finite. */
+int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, double *u_coef);
+/* The same without the background flow: the velocity the membrane load induces. */
+int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, double *u_coef);
+
+/* Enclosed volume of the surface x_coef (units a^3), spectral quadrature on the fine grid. */
+double shcap_capsule_volume(shcap_capsule *c, const double *x_coef);
+/* Share of the energy sum |c_nm|^2 (all three components, degrees n >= 1) held by the top
+ * two degrees p-1 and p: a smooth surface keeps it tiny; an instability piles it up. */
+double shcap_capsule_top_energy(int p, const double *x_coef);
+
+int shcap_capsule_degree(const shcap_capsule *c);
+int shcap_capsule_fine_degree(const shcap_capsule *c);
+const struct shcap_scene *shcap_capsule_scene(const shcap_capsule *c);
+const double *shcap_capsule_reference(const shcap_capsule *c);
+/* Right-hand-side evaluations so far (calls of _velocity and _elastic_velocity). */
+long shcap_capsule_evals(const shcap_capsule *c);
+
+#endif

@@ -1,0 +1,56 @@
+/* A run of the solver as stored in a file (shcap(5)): the scene (/scene), the states at
+ * the output times (/state/t, /state/x, /state/u, /state/h), streamed and flushed one
+ * by one so that a killed run keeps what it computed, and the run's record (/run).
+ * shcap_run_execute() is the whole of shcap-step apart from option parsing. */
+#ifndef SHCAP_RUN_H
+#define SHCAP_RUN_H
+
+#include <signal.h>
+
+#include "capsule.h"
+#include "h5io.h"
+#include "mesh.h"
+#include "stepper.h"
+
+struct shcap_run_params {
+	struct shcap_scene scene;
+	double height;      /* initial centre height H (from the mesh; units a) */
+	double t_end;       /* final time (units 1/gamma_max) */
+	double dt_out;      /* output interval; the last output is at t_end */
+	double tol;         /* per-step absolute error bound (units a) */
+	int method;         /* enum shcap_method */
+	struct shcap_stepper_limits limits;
+};
+
+/* Write /scene (attributes with units) / read it back, validating the values. */
+int shcap_scene_write(shcap_h5 *f, const struct shcap_run_params *par);
+int shcap_scene_read(shcap_h5 *f, struct shcap_run_params *par);
+
+/* Number of stored states, and state i: time, positions and velocities (3 x ncoef each;
+ * u may be NULL), and the proposed next step h (may be NULL). */
+int shcap_state_count(shcap_h5 *f, size_t *n);
+int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
+                     double *h);
+
+struct shcap_run_report {
+	struct shcap_stepper_stats stats;
+	double wall_seconds;
+	double t;            /* time reached */
+	size_t outputs;      /* states stored */
+	int threads;
+};
+
+/* Run the scene from the mesh's initial state (or, with resume, from the last state
+ * stored in f), writing /scene, /state and /run into f and flushing after every state.
+ * stop: set from a signal handler to stop cleanly after the current step. progress:
+ * optional, called after each accepted step. Returns 0 when t_end was reached (and
+ * /state@complete is 1), or the stepper's status (SHCAP_EUNSTABLE, SHCAP_EINTR, ...)
+ * with /run@status saying why; the states stored before stay valid in every case. */
+int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
+                      const struct shcap_run_params *par, int resume,
+                      volatile sig_atomic_t *stop,
+                      void (*progress)(void *ctx, double t,
+                                       const struct shcap_stepper_stats *s),
+                      void *ctx, struct shcap_run_report *report);
+
+#endif

@@ -1,0 +1,71 @@
+/* Adaptive, error-controlled time stepping of the capsule (DESIGN §6).
+ * Methods: explicit embedded Runge-Kutta pairs from GSL odeiv2 (rkf45, rkck, rk8pd),
+ * whose step is bounded by the membrane stiffness (dt ~ Ca/p), and imex2, a linearly
+ * implicit Euler method with Richardson extrapolation (order 2, embedded order-1 error
+ * estimate) that treats the linearised sphere operator (sphereop.h) implicitly, so its
+ * step is set by accuracy. Every accepted step is checked for instability. */
+#ifndef SHCAP_STEPPER_H
+#define SHCAP_STEPPER_H
+
+#include <signal.h>
+
+#include "capsule.h"
+
+enum shcap_method {
+	SHCAP_METHOD_RKF45 = 0,
+	SHCAP_METHOD_RKCK,
+	SHCAP_METHOD_RK8PD,
+	SHCAP_METHOD_IMEX2
+};
+
+/* Method by name ("rkf45", "rkck", "rk8pd", "imex2"); -1 if unknown. */
+int shcap_method_parse(const char *name);
+const char *shcap_method_name(int method);
+
+struct shcap_stepper_stats {
+	long steps;        /* accepted steps */
+	long rejected;     /* rejected step attempts */
+	long rhs_evals;    /* right-hand-side evaluations */
+	double h_min;      /* smallest accepted step */
+	double h_last;     /* proposed next step */
+	double volume0;    /* volume at the start */
+	double volume;     /* volume after the last accepted step */
+	double top_energy; /* shcap_capsule_top_energy after the last accepted step */
+};
+
+struct shcap_stepper_limits {
+	double max_volume_drift; /* |V/V0 - 1| that stops the run (default 1e-2) */
+	double max_top_energy;   /* top-degree energy share that stops it (default 1e-3) */
+	double min_step;         /* smallest step before giving up (default 1e-9) */
+};
+
+typedef struct shcap_stepper shcap_stepper;
+
+/* Stepper for capsule cap (not owned) with method and tolerance tol (absolute error per
+ * step in the position coefficients, units a). limits may be NULL (defaults). The imex2
+ * method measures its sphere operator here. NULL with shcap_errmsg() on failure. */
+shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
+                                   const struct shcap_stepper_limits *limits);
+void shcap_stepper_free(shcap_stepper *st);
+
+/* Integrate x (3 x (p+1)^2 coefficients) from *t to exactly t1, starting with step *h
+ * (updated to the proposal for the next step). The step history restarts at every call,
+ * so runs cut at the same output times give identical results (resume).
+ * Returns 0; SHCAP_EUNSTABLE (non-finite state, volume drift, energy pile-up in the top
+ * degrees, step below min_step) with x and *t left at the last accepted step;
+ * SHCAP_EINTR when *stop became nonzero; another status on failure of the right-hand side. */
+int shcap_stepper_advance(shcap_stepper *st, double *t, double t1, double *x, double *h,
+                          volatile sig_atomic_t *stop);
+
+/* Volume against which drift is measured (default: that of the first state advanced);
+ * a resumed run passes the volume of the run's initial state. */
+void shcap_stepper_set_volume0(shcap_stepper *st, double volume0);
+
+const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st);
+/* Optional callback after each accepted step (progress display). */
+void shcap_stepper_set_progress(shcap_stepper *st,
+                                void (*fn)(void *ctx, double t,
+                                           const struct shcap_stepper_stats *s),
+                                void *ctx);
+
+#endif
