@@ -1,9 +1,11 @@
 /* Adaptive, error-controlled time stepping of the capsule (DESIGN §6).
  * Methods: explicit embedded Runge-Kutta pairs from GSL odeiv2 (rkf45, rkck, rk8pd),
- * whose step is bounded by the membrane stiffness (dt ~ Ca/p), and imex2, a linearly
- * implicit Euler method with Richardson extrapolation (order 2, embedded order-1 error
- * estimate) that treats the linearised sphere operator (sphereop.h) implicitly, so its
- * step is set by accuracy. Every accepted step is checked for instability. */
+ * whose step is bounded by the membrane stiffness (dt ~ Ca/p), and imex2/3/4: the
+ * linearly implicit Euler method extrapolated to order 2, 3 or 4 (harmonic step
+ * sequence, the difference of the last two table entries as error estimate; 2, 4 or 7
+ * evaluations a step), with the linearised sphere operator (sphereop.h) as its implicit
+ * part, so its step is set by accuracy rather than by the membrane stiffness. Every
+ * accepted step is checked for instability. */
 #ifndef SHCAP_STEPPER_H
 #define SHCAP_STEPPER_H
 
@@ -15,10 +17,13 @@ enum shcap_method {
 	SHCAP_METHOD_RKF45 = 0,
 	SHCAP_METHOD_RKCK,
 	SHCAP_METHOD_RK8PD,
-	SHCAP_METHOD_IMEX2
+	SHCAP_METHOD_IMEX2,
+	SHCAP_METHOD_IMEX3,
+	SHCAP_METHOD_IMEX4
 };
+#define SHCAP_IMEX_MAXORDER 4
 
-/* Method by name ("rkf45", "rkck", "rk8pd", "imex2"); -1 if unknown. */
+/* Method by name ("rkf45", "rkck", "rk8pd", "imex2", "imex3", "imex4"); -1 if unknown. */
 int shcap_method_parse(const char *name);
 const char *shcap_method_name(int method);
 

@@ -1,0 +1,267 @@
+/* shcap-step: step a capsule through its scene and write its history (shcap-step(1)). */
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "h5io.h"
+#include "membrane.h"
+#include "mesh.h"
+#include "run.h"
+#include "status.h"
+#include "stepper.h"
+#include "tool.h"
+
+static const char usage[] =
+	"usage: shcap-step [-hqV] --ca CA [--omega W] [--no-wall]\n"
+	"                  [--law neo-hookean|skalak] [--skalak-c C]\n"
+	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
+	"                  [--method NAME] [--threads N] [--resume] [-o file] [file]\n";
+
+static const char help[] =
+	"Step the capsule of a mesh file (or standard input) through an oscillating shear\n"
+	"flow gamma(t) = cos(W t) above a plane wall at y = 0 and write its states.\n"
+	"Units: length a, time 1/gamma_max, tension Gs; Ca = mu gamma_max a / Gs.\n"
+	"\n"
+	"      --ca=CA              capillary number, > 0 (required)\n"
+	"      --omega=W            shear frequency omega/gamma_max, >= 0 (default 0: steady)\n"
+	"      --no-wall            unbounded flow: no wall, no image terms\n"
+	"      --law=LAW            neo-hookean (default) or skalak\n"
+	"      --skalak-c=C         Skalak area-dilation parameter (default 1)\n"
+	"      --t-end=T            final time (default 10 in steady shear)\n"
+	"      --periods=N          final time N 2 pi / W (default 5 when W > 0)\n"
+	"      --dt-out=DT          output interval (default T/20 per period, or 0.1)\n"
+	"      --tol=TOL            absolute error per step, units a (default 1e-5)\n"
+	"      --method=NAME        imex4 (default), imex3, imex2, rkf45, rkck or rk8pd\n"
+	"      --threads=N          OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+	"      --max-volume-drift=E stop when |V/V0 - 1| > E (default 1e-2)\n"
+	"      --max-top-energy=E   stop when the top two degrees hold more than E of the\n"
+	"                           shape's energy (default 1e-3)\n"
+	"      --resume             continue the unfinished run in FILE.partial (needs -o)\n"
+	"  -o, --output=FILE        write FILE (default -, standard output)\n"
+	"  -q, --quiet              no progress display\n"
+	"  -h, --help               print this help and exit\n"
+	"  -V, --version            print the version and exit\n";
+
+enum {
+	OPT_CA = 256, OPT_OMEGA, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_T_END, OPT_PERIODS,
+	OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME, OPT_DRIFT, OPT_TOP
+};
+
+static const struct option longopts[] = {
+	{ "ca", required_argument, NULL, OPT_CA },
+	{ "omega", required_argument, NULL, OPT_OMEGA },
+	{ "no-wall", no_argument, NULL, OPT_NO_WALL },
+	{ "law", required_argument, NULL, OPT_LAW },
+	{ "skalak-c", required_argument, NULL, OPT_SKALAK_C },
+	{ "t-end", required_argument, NULL, OPT_T_END },
+	{ "periods", required_argument, NULL, OPT_PERIODS },
+	{ "dt-out", required_argument, NULL, OPT_DT_OUT },
+	{ "tol", required_argument, NULL, OPT_TOL },
+	{ "method", required_argument, NULL, OPT_METHOD },
+	{ "threads", required_argument, NULL, OPT_THREADS },
+	{ "max-volume-drift", required_argument, NULL, OPT_DRIFT },
+	{ "max-top-energy", required_argument, NULL, OPT_TOP },
+	{ "resume", no_argument, NULL, OPT_RESUME },
+	{ "output", required_argument, NULL, 'o' },
+	{ "quiet", no_argument, NULL, 'q' },
+	{ "help", no_argument, NULL, 'h' },
+	{ "version", no_argument, NULL, 'V' },
+	{ NULL, 0, NULL, 0 }
+};
+
+struct options {
+	struct shcap_run_params par;
+	double periods;
+	int threads, resume;
+	const char *in, *out;
+};
+
+static void parse_choice(int c, struct options *o)
+{
+	if (c == OPT_LAW) {
+		if (!strcmp(optarg, "neo-hookean"))
+			o->par.scene.law = SHCAP_LAW_NEOHOOKEAN;
+		else if (!strcmp(optarg, "skalak"))
+			o->par.scene.law = SHCAP_LAW_SKALAK;
+		else
+			tool_usage("--law: expected neo-hookean or skalak, got '%s'", optarg);
+	} else if ((o->par.method = shcap_method_parse(optarg)) < 0) {
+		tool_usage("--method: expected imex4, imex3, imex2, rkf45, rkck or rk8pd, "
+		           "got '%s'", optarg);
+	}
+}
+
+/* Derived defaults and consistency, before any work starts. */
+static void finish_options(struct options *o)
+{
+	struct shcap_run_params *p = &o->par;
+	double T = p->scene.omega > 0 ? 2 * M_PI / p->scene.omega : 0;
+
+	if (!(p->scene.ca > 0))
+		tool_usage("--ca is required");
+	if (o->periods > 0 && T == 0)
+		tool_usage("--periods needs an oscillating shear (--omega > 0)");
+	if (o->periods > 0 && p->t_end > 0)
+		tool_usage("--t-end and --periods are exclusive");
+	if (o->periods > 0)
+		p->t_end = o->periods * T;
+	if (!(p->t_end > 0))
+		p->t_end = T > 0 ? 5 * T : 10;
+	if (!(p->dt_out > 0))
+		p->dt_out = T > 0 ? T / 20 : 0.1;
+	if (o->resume && (!o->out || !strcmp(o->out, "-")))
+		tool_usage("--resume needs -o FILE (it continues FILE.partial)");
+	if (!o->out)
+		o->out = "-";
+}
+
+static void parse(int argc, char **argv, struct options *o)
+{
+	struct shcap_run_params *p = &o->par;
+	int c;
+
+	while ((c = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
+		switch (c) {
+		case OPT_CA: tool_parse_double("--ca", optarg, 1e-6, 1e3, &p->scene.ca); break;
+		case OPT_OMEGA: tool_parse_double("--omega", optarg, 0, 1e3, &p->scene.omega); break;
+		case OPT_NO_WALL: p->scene.wall = 0; break;
+		case OPT_LAW: case OPT_METHOD: parse_choice(c, o); break;
+		case OPT_SKALAK_C: tool_parse_double("--skalak-c", optarg, -0.499, 1e4, &p->scene.skalak_c); break;
+		case OPT_T_END: tool_parse_double("--t-end", optarg, 1e-9, 1e7, &p->t_end); break;
+		case OPT_PERIODS: tool_parse_double("--periods", optarg, 1e-6, 1e6, &o->periods); break;
+		case OPT_DT_OUT: tool_parse_double("--dt-out", optarg, 1e-9, 1e7, &p->dt_out); break;
+		case OPT_TOL: tool_parse_double("--tol", optarg, 1e-14, 0.1, &p->tol); break;
+		case OPT_THREADS: tool_parse_int("--threads", optarg, 1, 1024, &o->threads); break;
+		case OPT_DRIFT: tool_parse_double("--max-volume-drift", optarg, 1e-14, 1, &p->limits.max_volume_drift); break;
+		case OPT_TOP: tool_parse_double("--max-top-energy", optarg, 1e-16, 1, &p->limits.max_top_energy); break;
+		case OPT_RESUME: o->resume = 1; break;
+		case 'o': o->out = optarg; break;
+		case 'q': tool_quiet = 1; break;
+		case 'h': tool_help(help);
+		case 'V': tool_version();
+		default: tool_getopt_error(c, argv);
+		}
+	}
+	if (optind + 1 < argc)
+		tool_usage("unexpected argument '%s'", argv[optind + 1]);
+	o->in = optind < argc ? argv[optind] : "-";
+	finish_options(o);
+}
+
+static volatile sig_atomic_t stop_requested;
+
+static void on_stop(int sig)
+{
+	(void)sig;
+	stop_requested = 1;
+}
+
+/* SIGINT/SIGTERM/SIGHUP stop after the current step: the partial file stays for --resume. */
+static void catch_stop_signals(void)
+{
+	struct sigaction sa;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+}
+
+struct progress { double t_end, t0_wall; int shown; };
+
+static void show_progress(void *ctx, double t, const struct shcap_stepper_stats *s)
+{
+	struct progress *pr = ctx;
+	struct timespec ts;
+	double wall, rate;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	wall = ts.tv_sec + 1e-9 * ts.tv_nsec;
+	if (pr->t0_wall == 0)
+		pr->t0_wall = wall;
+	rate = wall > pr->t0_wall ? t / (wall - pr->t0_wall) : 0;
+	fprintf(stderr, "\r%s: t = %.4g / %.4g, %ld steps, %.3g time units/s, %.0f s left   ",
+	        tool_name, t, pr->t_end, s->steps, rate, rate > 0 ? (pr->t_end - t) / rate : 0);
+	pr->shown = 1;
+}
+
+/* Open the input and the output: a new run copies /mesh along; a resumed run reopens
+ * OUT.partial, which holds its own mesh. */
+static shcap_h5 *open_files(const struct options *o, int argc, char **argv, shcap_mesh **mesh)
+{
+	shcap_h5 *in = NULL, *out;
+	int st;
+
+	if (o->resume) {
+		if ((st = shcap_h5_reopen_partial(o->out, &out)))
+			tool_die(st, o->out, NULL);
+	} else {
+		in = tool_open(o->in);
+		out = tool_create(o->out);
+	}
+	if ((st = shcap_mesh_read(in ? in : out, mesh)))
+		tool_die(st, in ? shcap_h5_name(in) : o->out, NULL);
+	if (in && (st = shcap_h5_copy(in, "/mesh", out)))
+		tool_die(st, shcap_h5_name(out), NULL);
+	if ((st = shcap_h5_stamp(out, in, argc, argv)))
+		tool_die(st, shcap_h5_name(out), NULL);
+	shcap_h5_close(in);
+	return out;
+}
+
+int main(int argc, char **argv)
+{
+	struct options o = { .par = { .scene = { .wall = 1, .law = SHCAP_LAW_NEOHOOKEAN,
+	                                         .skalak_c = 1 },
+	                              .tol = 1e-5, .method = SHCAP_METHOD_IMEX4,
+	                              .limits = { 1e-2, 1e-3, 1e-9 } } };
+	struct progress pr = { 0 };
+	struct shcap_run_report rep;
+	shcap_mesh *mesh;
+	shcap_h5 *out;
+	int st;
+
+	tool_init(argv[0], usage);
+	parse(argc, argv, &o);
+#ifdef _OPENMP
+	if (o.threads > 0)
+		omp_set_num_threads(o.threads);
+#endif
+	out = open_files(&o, argc, argv, &mesh);
+	o.par.height = mesh->height;
+	catch_stop_signals();
+	pr.t_end = o.par.t_end;
+	st = shcap_run_execute(out, mesh, &o.par, o.resume, &stop_requested,
+	                       !tool_quiet && isatty(2) ? show_progress : NULL, &pr, &rep);
+	if (pr.shown)
+		fputc('\n', stderr);
+	shcap_mesh_free(mesh);
+	if (st == SHCAP_EUNSTABLE || st == SHCAP_EINTR) {
+		const char *keep = shcap_h5_tmpname(out);
+		fprintf(stderr, "%s: %s: %s\n", tool_name, o.out, shcap_errmsg());
+		if (keep && shcap_h5_flush(out) == 0) {
+			fprintf(stderr, "%s: %s: the %zu states up to t = %.6g are kept in %s%s\n",
+			        tool_name, o.out, rep.outputs, rep.t, keep,
+			        st == SHCAP_EINTR ? " (continue with --resume)" : "");
+			tool_keep(out);
+		}
+		return tool_exit_status(st);
+	}
+	if (st)
+		tool_die(st, o.out, NULL);
+	tool_commit(out);
+	tool_note("%s: t = %g reached in %ld steps (%ld rejected), %ld evaluations, %.1f s",
+	          o.out, rep.t, rep.stats.steps, rep.stats.rejected, rep.stats.rhs_evals,
+	          rep.wall_seconds);
+	return 0;
+}

@@ -1,0 +1,251 @@
+/* Plumbing shared by the shcap tools: messages, exit status, option numbers, opening,
+ * creating and committing files. Interface: tool.h. */
+#include <errno.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+#include <hdf5.h>
+
+#include "status.h"
+#include "tool.h"
+
+#ifndef SHCAP_VERSION
+#define SHCAP_VERSION "unknown"
+#endif
+
+const char *tool_name = "shcap";
+int tool_quiet;
+
+static const char *usage_text = "";
+static shcap_h5 *output;             /* being written, not yet committed */
+static char output_tmp[4096];        /* its temporary name, for the signal handler */
+
+static void on_exit_check(void)
+{
+	/* An output still uncommitted here is not aborted: the tool may have closed it
+	 * itself (shcap_h5_close_keep); HDF5's own exit handler closes what is left, as
+	 * OUT.partial, never as OUT. */
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		fprintf(stderr, "%s: write error: %s\n", tool_name, strerror(errno));
+		_exit(TOOL_EXIT_FAIL);
+	}
+	/* EBADF: stdout was closed by the caller and nothing was written to it */
+	if (fclose(stdout) != 0 && errno != EBADF) {
+		fprintf(stderr, "%s: write error: %s\n", tool_name, strerror(errno));
+		_exit(TOOL_EXIT_FAIL);
+	}
+}
+
+static void on_signal(int sig)
+{
+	if (output_tmp[0])
+		unlink(output_tmp); /* async-signal-safe */
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+void tool_init(const char *argv0, const char *usage)
+{
+	static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
+	const char *slash = argv0 ? strrchr(argv0, '/') : NULL;
+	struct sigaction sa;
+	size_t i;
+
+	if (argv0 && *argv0)
+		tool_name = slash ? slash + 1 : argv0;
+	usage_text = usage;
+	gsl_set_error_handler_off();
+	H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+	atexit(on_exit_check);
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+		sigaction(sigs[i], &sa, NULL);
+}
+
+_Noreturn void tool_help(const char *text)
+{
+	fputs(usage_text, stdout);
+	if (text && *text) {
+		putchar('\n');
+		fputs(text, stdout);
+	}
+	exit(TOOL_EXIT_OK);
+}
+
+_Noreturn void tool_version(void)
+{
+	printf("%s (shcap) %s\n", tool_name, SHCAP_VERSION);
+	exit(TOOL_EXIT_OK);
+}
+
+_Noreturn void tool_usage(const char *fmt, ...)
+{
+	va_list ap;
+
+	fprintf(stderr, "%s: ", tool_name);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	fputs(usage_text, stderr);
+	exit(TOOL_EXIT_USAGE);
+}
+
+_Noreturn void tool_getopt_error(int c, char **argv)
+{
+	const char *arg = optind > 0 ? argv[optind - 1] : "?";
+	int n = (int)strcspn(arg, "=");
+
+	/* glibc: optopt is 0 for an unknown long option; a long option lacking its
+	 * argument is the last word read; a short one is named by optopt (it may sit in a
+	 * cluster such as -qx, where the last word read is not it) */
+	if (c == '?' && optopt == 0)
+		tool_usage("unknown or ambiguous option %.*s", n, arg);
+	if (c == '?')
+		tool_usage("unknown option -%c", optopt);
+	if (arg[0] == '-' && arg[1] == '-')
+		tool_usage("option %.*s needs an argument", n, arg);
+	tool_usage("option -%c needs an argument", optopt);
+}
+
+int tool_exit_status(int status)
+{
+	switch (status) {
+	case SHCAP_OK:        return TOOL_EXIT_OK;
+	case SHCAP_EUNSTABLE: return TOOL_EXIT_UNSTABLE;
+	case SHCAP_EINTR:     return TOOL_EXIT_INTERRUPTED;
+	}
+	return TOOL_EXIT_FAIL;
+}
+
+_Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
+{
+	va_list ap;
+
+	fprintf(stderr, "%s: ", tool_name);
+	if (file)
+		fprintf(stderr, "%s: ", file);
+	if (fmt) {
+		va_start(ap, fmt);
+		vfprintf(stderr, fmt, ap);
+		va_end(ap);
+	} else {
+		fputs(*shcap_errmsg() ? shcap_errmsg() : shcap_strerror(status), stderr);
+	}
+	fputc('\n', stderr);
+	if (output) {
+		output_tmp[0] = 0;
+		shcap_h5_abort(output);
+		output = NULL;
+	}
+	exit(status ? tool_exit_status(status) : TOOL_EXIT_FAIL);
+}
+
+void tool_note(const char *fmt, ...)
+{
+	va_list ap;
+
+	if (tool_quiet)
+		return;
+	fprintf(stderr, "%s: ", tool_name);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+}
+
+void tool_parse_double(const char *opt, const char *arg, double min, double max,
+                       double *out)
+{
+	char *end;
+	double v;
+
+	errno = 0;
+	v = strtod(arg, &end);
+	/* !(v >= min) also rejects nan */
+	if (end == arg || *end || errno == ERANGE || !(v >= min && v <= max))
+		tool_usage("%s: expected a number from %g to %g, got '%s'", opt, min, max, arg);
+	*out = v;
+}
+
+void tool_parse_int(const char *opt, const char *arg, int min, int max, int *out)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(arg, &end, 10);
+	if (end == arg || *end || errno == ERANGE || v < min || v > max)
+		tool_usage("%s: expected an integer from %d to %d, got '%s'", opt, min, max, arg);
+	*out = (int)v;
+}
+
+static const char *in_name(const char *path)
+{
+	return strcmp(path, "-") ? path : "standard input";
+}
+
+static const char *out_name(const char *path)
+{
+	return strcmp(path, "-") ? path : "standard output";
+}
+
+shcap_h5 *tool_open(const char *path)
+{
+	shcap_h5 *f;
+	int st = shcap_h5_open(path, &f);
+
+	if (st)
+		tool_die(st, in_name(path), NULL);
+	return f;
+}
+
+shcap_h5 *tool_create(const char *path)
+{
+	shcap_h5 *f;
+	const char *tmp;
+	int st = shcap_h5_create(path, &f);
+
+	if (st)
+		tool_die(st, out_name(path), NULL);
+	output = f;
+	tmp = shcap_h5_tmpname(f);
+	if (tmp && strlen(tmp) < sizeof output_tmp)
+		memcpy(output_tmp, tmp, strlen(tmp) + 1);
+	return f;
+}
+
+void tool_keep(shcap_h5 *f)
+{
+	char name[4096];
+	int st;
+
+	snprintf(name, sizeof name, "%s", shcap_h5_name(f));
+	if (f == output) {
+		output = NULL;
+		output_tmp[0] = 0;
+	}
+	if ((st = shcap_h5_close_keep(f)))
+		tool_die(st, name, NULL);
+}
+
+void tool_commit(shcap_h5 *f)
+{
+	char name[4096];
+	int st;
+
+	snprintf(name, sizeof name, "%s", shcap_h5_name(f));
+	if (f == output) {
+		output = NULL;
+		output_tmp[0] = 0;
+	}
+	if ((st = shcap_h5_commit(f)))
+		tool_die(st, name, NULL);
+}

@@ -1,0 +1,177 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "capsule.h"
+#include "membrane.h"
+#include "sht.h"
+#include "status.h"
+#include "stokes.h"
+
+struct shcap_capsule {
+	int p, q;
+	struct shcap_scene scene;
+	shcap_membrane *mem;
+	shcap_stokes *stokes;
+	/* Velocities are evaluated on the grid of degree p+1 and truncated to p: the linear
+	 * response to a degree-p shape has degree p+2, which the degree-p grid would alias
+	 * into the top coefficients differently for each order m (measured: rates of the
+	 * top degree off by up to 8x), breaking the rotational symmetry of the operator. */
+	shcap_sht *sht_p, *sht_q;
+	double *xt;       /* x_coef zero-padded to degree p+1 */
+	double *ref;      /* 3 x ncoef(p) */
+	double *f, *dS;   /* fine grid: load (3 x nq), area element (nq); f is scaled to f dS */
+	double *u;        /* coarse grid: velocity, 3 x np */
+	double *vol;      /* fine grid scratch for the volume: 9 x nq + 3 x ncoef(q) */
+	long evals;
+};
+
+double shcap_scene_shear(const struct shcap_scene *scene, double t)
+{
+	return scene->omega > 0 ? cos(scene->omega * t) : 1.0;
+}
+
+shcap_capsule *shcap_capsule_alloc(int p, int q, const double *ref_coef,
+                                   const struct shcap_scene *scene)
+{
+	shcap_capsule *c = calloc(1, sizeof *c);
+	size_t nq, np, ncp = shcap_sht_ncoef(p), ncq = shcap_sht_ncoef(q);
+
+	if (!c) {
+		shcap_error(SHCAP_ENOMEM, "no memory for the capsule");
+		return NULL;
+	}
+	if (!(scene->ca > 0) || !(scene->omega >= 0) || !isfinite(scene->omega)) {
+		free(c);
+		shcap_error(SHCAP_EINVAL, "Ca must be > 0 and Omega finite and >= 0");
+		return NULL;
+	}
+	c->p = p, c->q = q, c->scene = *scene;
+	c->mem = shcap_membrane_alloc(p, q, ref_coef, scene->law, scene->skalak_c);
+	c->stokes = c->mem ? shcap_stokes_alloc(p + 1, q > p ? q : p + 1, scene->wall) : NULL;
+	c->sht_p = c->stokes ? shcap_sht_alloc(p + 1) : NULL;
+	c->sht_q = c->sht_p ? shcap_sht_alloc(q) : NULL;
+	if (!c->sht_q) {
+		shcap_capsule_free(c);
+		return NULL;
+	}
+	nq = shcap_sht_npoints(c->sht_q), np = shcap_sht_npoints(c->sht_p);
+	c->ref = malloc((3 * ncp + 4 * nq + 3 * np + 9 * nq + 3 * ncq + 6 * shcap_sht_ncoef(p + 1)) *
+	                sizeof(double));
+	if (!c->ref) {
+		shcap_capsule_free(c);
+		shcap_error(SHCAP_ENOMEM, "no memory for the capsule");
+		return NULL;
+	}
+	memcpy(c->ref, ref_coef, 3 * ncp * sizeof(double));
+	c->f = c->ref + 3 * ncp;
+	c->dS = c->f + 3 * nq;
+	c->u = c->dS + nq;
+	c->vol = c->u + 3 * np;
+	c->xt = c->vol + 9 * nq + 3 * ncq;
+	return c;
+}
+
+void shcap_capsule_free(shcap_capsule *c)
+{
+	if (!c)
+		return;
+	shcap_membrane_free(c->mem);
+	shcap_stokes_free(c->stokes);
+	shcap_sht_free(c->sht_p);
+	shcap_sht_free(c->sht_q);
+	free(c->ref);
+	free(c);
+}
+
+int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, double *u_coef)
+{
+	size_t nq = shcap_sht_npoints(c->sht_q), np = shcap_sht_npoints(c->sht_p), i;
+	size_t ncp = shcap_sht_ncoef(c->p), nct = shcap_sht_ncoef(c->p + 1);
+	double scale = 1 / c->scene.ca, *ut = c->xt + 3 * nct;
+	int st;
+
+	c->evals++;
+	st = shcap_membrane_load(c->mem, x_coef, c->f, c->dS);
+	if (st)
+		return st;
+	for (int k = 0; k < 3; k++)
+		for (i = 0; i < nq; i++)
+			c->f[k * nq + i] *= c->dS[i];
+	for (int k = 0; k < 3; k++)
+		shcap_sht_resize(c->p, x_coef + k * ncp, c->p + 1, c->xt + k * nct);
+	st = shcap_stokes_velocity(c->stokes, c->xt, c->f, c->u);
+	if (st)
+		return st;
+	for (int k = 0; k < 3; k++) {
+		for (i = 0; i < np; i++)
+			c->u[k * np + i] *= scale;
+		shcap_sht_analyse(c->sht_p, c->u + k * np, ut);
+		shcap_sht_resize(c->p + 1, ut, c->p, u_coef + k * ncp);
+	}
+	for (i = 0; i < 3 * ncp; i++)
+		if (!isfinite(u_coef[i]))
+			return shcap_error(SHCAP_ENUMERIC, "non-finite membrane velocity");
+	return 0;
+}
+
+int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, double *u_coef)
+{
+	size_t ncp = shcap_sht_ncoef(c->p), i;
+	double g = shcap_scene_shear(&c->scene, t);
+	int st = shcap_capsule_elastic_velocity(c, x_coef, u_coef);
+
+	if (st)
+		return st;
+	/* u_inf = gamma y e_x is linear in position: exact in coefficient space */
+	for (i = 0; i < ncp; i++)
+		u_coef[i] += g * x_coef[ncp + i];
+	return 0;
+}
+
+double shcap_capsule_volume(shcap_capsule *c, const double *x_coef)
+{
+	shcap_sht *s = c->sht_q;
+	size_t nq = shcap_sht_npoints(s), ncp = shcap_sht_ncoef(c->p), i;
+	int nlon = shcap_sht_nlon(s);
+	double *x = c->vol, *xt = x + 3 * nq, *xp = xt + 3 * nq, *coef = xp + 3 * nq;
+	double V = 0;
+
+	for (int k = 0; k < 3; k++) {
+		shcap_sht_resize(c->p, x_coef + k * ncp, c->q, coef);
+		shcap_sht_synthesise_grad(s, coef, x + k * nq, xt + k * nq, xp + k * nq);
+	}
+	/* V = (1/3) int x . n dS, n dS = (x_t x x_f) dt df = (x_t x x_f)/sin t dOmega */
+	for (i = 0; i < nq; i++) {
+		int j = (int)(i / nlon);
+		double nx = xt[nq + i] * xp[2 * nq + i] - xt[2 * nq + i] * xp[nq + i];
+		double ny = xt[2 * nq + i] * xp[i] - xt[i] * xp[2 * nq + i];
+		double nz = xt[i] * xp[nq + i] - xt[nq + i] * xp[i];
+		double dot = x[i] * nx + x[nq + i] * ny + x[2 * nq + i] * nz;
+		V += shcap_sht_area_weight(s, j) * dot / shcap_sht_sin_theta(s)[j];
+	}
+	return V / 3;
+}
+
+double shcap_capsule_top_energy(int p, const double *x_coef)
+{
+	size_t nc = shcap_sht_ncoef(p);
+	double top = 0, all = 0;
+
+	if (p < 3) /* no degrees above the shape's own */
+		return 0;
+	for (int k = 0; k < 3; k++)
+		for (size_t i = 1; i < nc; i++) {
+			double e = x_coef[k * nc + i] * x_coef[k * nc + i];
+			all += e;
+			if (i >= shcap_sht_ncoef(p - 2))
+				top += e;
+		}
+	return all > 0 ? top / all : 0;
+}
+
+int shcap_capsule_degree(const shcap_capsule *c) { return c->p; }
+int shcap_capsule_fine_degree(const shcap_capsule *c) { return c->q; }
+const struct shcap_scene *shcap_capsule_scene(const shcap_capsule *c) { return &c->scene; }
+const double *shcap_capsule_reference(const shcap_capsule *c) { return c->ref; }
+long shcap_capsule_evals(const shcap_capsule *c) { return c->evals; }

@@ -1,0 +1,425 @@
+/* Peak deformation, phase lag and period averages of a run's moments; definitions,
+ * conventions and accuracy in lag.h. */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_multifit.h>
+
+#include "lag.h"
+#include "status.h"
+
+#define KMAX 8       /* highest harmonic of Ω in a period fit */
+#define MIN_SPP 7    /* samples per period: a period fit with K >= 2 */
+#define NP 8         /* points of the local interpolating polynomial (degree 7) */
+
+/* Constant term c0 of the least-squares fit
+ *     y(t) ≈ c0 + c1 τ/T + Σ_{k<=K} a_k cos kΩτ + b_k sin kΩτ,   τ = t − tc,
+ * over the samples in the one period [tc − T/2, tc + T/2), K = min(KMAX, (m − 3)/2) for m
+ * samples: the mean of y over that period. -1 when m < 7, else 0 or a status. For
+ * uniform samples with an integer number N per period the fit is an orthogonal projection
+ * and c0 the sample mean (= the trapezoid rule, spectrally accurate for periodic y). */
+static int period_fit_mean(const double *t, const double *y, size_t n, double om,
+                           double tc, double *c0)
+{
+	double T = 2 * M_PI / om, chisq;
+	size_t lo = 0, hi, m, i;
+	int K, ncol, st, j;
+	gsl_matrix *X, *cov;
+	gsl_vector *yv, *c;
+	gsl_multifit_linear_workspace *ws;
+
+	while (lo < n && t[lo] < tc - 0.5 * T * (1 + 1e-12))
+		lo++;
+	for (hi = lo; hi < n && t[hi] < tc + 0.5 * T * (1 - 1e-12); hi++)
+		;
+	m = hi - lo;
+	if (m < 2 * 2 + 3)
+		return -1;
+	K = (int)((m - 3) / 2);
+	if (K > KMAX)
+		K = KMAX;
+	ncol = 2 + 2 * K;
+	X = gsl_matrix_alloc(m, ncol);
+	cov = gsl_matrix_alloc(ncol, ncol);
+	yv = gsl_vector_alloc(m);
+	c = gsl_vector_alloc(ncol);
+	ws = gsl_multifit_linear_alloc(m, ncol);
+	if (!X || !cov || !yv || !c || !ws) {
+		st = shcap_error(SHCAP_ENOMEM, "no memory for a fit of %zu samples", m);
+		goto done;
+	}
+	for (i = 0; i < m; i++) {
+		double tau = t[lo + i] - tc;
+		gsl_matrix_set(X, i, 0, 1.0);
+		gsl_matrix_set(X, i, 1, tau / T);
+		for (j = 1; j <= K; j++) {
+			gsl_matrix_set(X, i, 2 * j, cos(j * om * tau));
+			gsl_matrix_set(X, i, 2 * j + 1, sin(j * om * tau));
+		}
+		gsl_vector_set(yv, i, y[lo + i]);
+	}
+	st = gsl_multifit_linear(X, yv, c, cov, &chisq, ws);
+	if (st)
+		st = shcap_error(SHCAP_ENUMERIC, "period fit at t = %g failed", tc);
+	else
+		*c0 = gsl_vector_get(c, 0);
+done:
+	gsl_matrix_free(X);
+	gsl_matrix_free(cov);
+	gsl_vector_free(yv);
+	gsl_vector_free(c);
+	gsl_multifit_linear_free(ws);
+	return st;
+}
+
+/* The polynomial through the NP samples lo.. (fewer when n < NP), Newton form in the
+ * scaled variable s = (t − t_lo)/scale for conditioning. */
+struct poly {
+	int n;
+	double t0, scale, x[NP], c[NP];
+};
+
+static void poly_init(struct poly *P, const double *t, const double *y, size_t n, size_t lo)
+{
+	int k, j;
+
+	P->n = n < NP ? (int)n : NP;
+	P->t0 = t[lo];
+	P->scale = (t[lo + P->n - 1] - t[lo]) / (P->n - 1);
+	for (k = 0; k < P->n; k++) {
+		P->x[k] = (t[lo + k] - P->t0) / P->scale;
+		P->c[k] = y[lo + k];
+	}
+	for (j = 1; j < P->n; j++) /* divided differences in place */
+		for (k = P->n - 1; k >= j; k--)
+			P->c[k] = (P->c[k] - P->c[k - 1]) / (P->x[k] - P->x[k - j]);
+}
+
+/* Value, first and second derivative in t at time tt. */
+static void poly_eval(const struct poly *P, double tt, double *v, double *d1, double *d2)
+{
+	double x = (tt - P->t0) / P->scale, p = P->c[P->n - 1], dp = 0, ddp = 0;
+
+	for (int k = P->n - 2; k >= 0; k--) {
+		ddp = ddp * (x - P->x[k]) + 2 * dp;
+		dp = dp * (x - P->x[k]) + p;
+		p = p * (x - P->x[k]) + P->c[k];
+	}
+	*v = p;
+	if (d1)
+		*d1 = dp / P->scale;
+	if (d2)
+		*d2 = ddp / (P->scale * P->scale);
+}
+
+/* First sample of the NP-point stencil whose middle interval is [t_i, t_{i+1}]. */
+static size_t stencil(size_t n, size_t i)
+{
+	size_t lo = i >= NP / 2 - 1 ? i - (NP / 2 - 1) : 0;
+
+	if (n < NP)
+		return 0;
+	return lo + NP > n ? n - NP : lo;
+}
+
+/* Maximum of P in [a, b] around t: Newton on P' safeguarded by bisection when P' falls
+ * from + to − across [a, b], golden section otherwise. */
+static double poly_argmax(const struct poly *P, double a, double b, double t)
+{
+	const double g = 0.5 * (sqrt(5.0) - 1), tol = 1e-15 * (fabs(a) + fabs(b)) + 1e-300;
+	double v, da, db;
+
+	poly_eval(P, a, &v, &da, NULL);
+	poly_eval(P, b, &v, &db, NULL);
+	if (da > 0 && db < 0) {
+		for (int it = 0; it < 100 && b - a > tol; it++) {
+			double d1, d2, tn;
+			poly_eval(P, t, &v, &d1, &d2);
+			if (d1 > 0)
+				a = t;
+			else if (d1 < 0)
+				b = t;
+			else
+				return t;
+			tn = d2 < 0 ? t - d1 / d2 : 0.5 * (a + b);
+			if (!(tn > a && tn < b))
+				tn = 0.5 * (a + b);
+			if (fabs(tn - t) <= tol)
+				return tn;
+			t = tn;
+		}
+		return t;
+	}
+	{
+		double x1 = b - g * (b - a), x2 = a + g * (b - a), f1, f2;
+		poly_eval(P, x1, &f1, NULL, NULL);
+		poly_eval(P, x2, &f2, NULL, NULL);
+		for (int it = 0; it < 200 && b - a > tol; it++) {
+			if (f1 < f2) {
+				a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a);
+				poly_eval(P, x2, &f2, NULL, NULL);
+			} else {
+				b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a);
+				poly_eval(P, x1, &f1, NULL, NULL);
+			}
+		}
+		return 0.5 * (a + b);
+	}
+}
+
+/* Refine the discrete maximum at sample i (0 < i < n−1) into (*tp, *vp): the true maximum
+ * lies between the neighbours, on the side of the larger one. */
+static void refine_peak(const struct shcap_lag_series *s, size_t i, double *tp, double *vp)
+{
+	const double *t = s->t, *y = s->d_hat;
+	struct poly P;
+
+	poly_init(&P, t, y, s->n, stencil(s->n, y[i + 1] >= y[i - 1] ? i : i - 1));
+	*tp = poly_argmax(&P, t[i - 1], t[i + 1], t[i]);
+	poly_eval(&P, *tp, vp, NULL, NULL);
+}
+
+int shcap_lag_peaks(const struct shcap_lag_series *s, double omega, double t_from,
+                    int nhalf, double *t_peak, double *v_peak)
+{
+	double half, t_to;
+	int j;
+
+	if (!(omega > 0) || !isfinite(omega) || nhalf < 0)
+		return shcap_error(SHCAP_EINVAL, "peaks: need Ω > 0 and nhalf >= 0");
+	half = M_PI / omega;
+	t_to = t_from + nhalf * half;
+	for (j = 0; j < nhalf; j++)
+		t_peak[j] = v_peak[j] = NAN;
+	for (size_t i = 1; i + 1 < s->n; i++) {
+		double tp, vp;
+		if (!(s->d_hat[i] > s->d_hat[i - 1] && s->d_hat[i] >= s->d_hat[i + 1]))
+			continue;
+		if (s->t[i + 1] < t_from || s->t[i - 1] >= t_to)
+			continue;
+		refine_peak(s, i, &tp, &vp);
+		if (!(tp >= t_from && tp < t_to))
+			continue;
+		j = (int)floor((tp - t_from) / half);
+		if (j >= nhalf) /* tp rounded onto t_to */
+			continue;
+		if (isnan(v_peak[j]) || vp > v_peak[j])
+			t_peak[j] = tp, v_peak[j] = vp;
+	}
+	return 0;
+}
+
+/* y at time tt: the sample if one is within eps, else the local polynomial through the
+ * NP samples around it. */
+static double value_at(const double *t, const double *y, size_t n, double tt, double eps)
+{
+	size_t i = 0;
+	struct poly P;
+	double v;
+
+	while (i + 1 < n && t[i + 1] <= tt)
+		i++;
+	if (fabs(t[i] - tt) <= eps)
+		return y[i];
+	if (i + 1 < n && fabs(t[i + 1] - tt) <= eps)
+		return y[i + 1];
+	poly_init(&P, t, y, n, stencil(n, i));
+	poly_eval(&P, tt, &v, NULL, NULL);
+	return v;
+}
+
+/* Mean of y over [ta, tb] by the trapezoid rule over the samples inside and the values at
+ * the ends (second order): the fallback where a period holds too few samples to fit. */
+static double window_mean(const struct shcap_lag_series *s, const double *y, double ta,
+                          double tb, double eps)
+{
+	double tprev = ta, yprev = value_at(s->t, y, s->n, ta, eps), sum = 0;
+
+	for (size_t i = 0; i < s->n; i++)
+		if (s->t[i] > ta + eps && s->t[i] < tb - eps) {
+			sum += 0.5 * (s->t[i] - tprev) * (y[i] + yprev);
+			tprev = s->t[i], yprev = y[i];
+		}
+	sum += 0.5 * (tb - tprev) * (value_at(s->t, y, s->n, tb, eps) + yprev);
+	return sum / (tb - ta);
+}
+
+/* Mean of y over the K whole periods from ta: the mean of the period means of
+ * period_fit_mean(), exact for a linear drift plus harmonics up to K whatever the
+ * sampling. */
+static int periods_mean(const struct shcap_lag_series *s, const double *y, double om,
+                        double ta, int K, double eps, double *mean)
+{
+	double T = 2 * M_PI / om, sum = 0, c0 = 0;
+
+	for (int j = 0; j < K; j++) {
+		int st = period_fit_mean(s->t, y, s->n, om, ta + (j + 0.5) * T, &c0);
+		if (st > 0)
+			return st;
+		if (st < 0) {
+			*mean = window_mean(s, y, ta, ta + K * T, eps);
+			return 0;
+		}
+		sum += c0;
+	}
+	*mean = sum / K;
+	return 0;
+}
+
+static int check_series(const struct shcap_lag_series *s)
+{
+	for (size_t i = 0; i < s->n; i++) {
+		if (!isfinite(s->t[i]) || !isfinite(s->d_hat[i]) ||
+		    (s->height && !isfinite(s->height[i])) || (s->dN && !isfinite(s->dN[i])))
+			return shcap_error(SHCAP_EINVAL, "sample %zu (t = %g) is not finite", i, s->t[i]);
+		if (i && !(s->t[i] > s->t[i - 1]))
+			return shcap_error(SHCAP_EINVAL, "times not increasing: t[%zu] = %g after %g",
+			                   i, s->t[i], s->t[i - 1]);
+	}
+	return 0;
+}
+
+static int analyse_steady(const struct shcap_lag_series *s, struct shcap_lag_result *r)
+{
+	size_t n = s->n, im = 0;
+	double tmid = 0.5 * (s->t[0] + s->t[n - 1]);
+
+	while (im < n - 2 && s->t[im] < tmid)
+		im++;
+	r->t_start = s->t[im];
+	r->t_end = s->t[n - 1];
+	r->d_hat_peak = s->d_hat[n - 1];
+	r->d_hat_max = s->d_hat[im];
+	for (size_t i = im; i < n; i++)
+		r->d_hat_max = fmax(r->d_hat_max, s->d_hat[i]);
+	if (s->height)
+		r->u_lat_mean = (s->height[n - 1] - s->height[im]) / (r->t_end - r->t_start);
+	if (s->dN) {
+		double sum = 0;
+		for (size_t i = im + 1; i < n; i++)
+			sum += 0.5 * (s->t[i] - s->t[i - 1]) * (s->dN[i] + s->dN[i - 1]);
+		r->dN_mean = sum / (r->t_end - r->t_start);
+	}
+	return 0;
+}
+
+/* auto_skip: the first period k whose largest peak is within tol of the next one's. */
+static int detect_transient(const struct shcap_lag_series *s, double om, double tol,
+                            double eps, int *skip)
+{
+	double T = 2 * M_PI / om, *tp, *vp, prev = NAN;
+	int k0 = (int)ceil((s->t[0] - eps) / T), np, st, k;
+
+	np = (int)floor((s->t[s->n - 1] + eps) / T) - k0;
+	if (np < 2)
+		return shcap_error(SHCAP_EINVAL,
+		                   "run too short to detect the transient: %d whole periods, need 2 "
+		                   "or more (or give the periods to skip)", np < 0 ? 0 : np);
+	tp = malloc(4 * (size_t)np * sizeof *tp);
+	if (!tp)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %d periods", np);
+	vp = tp + 2 * (size_t)np;
+	st = shcap_lag_peaks(s, om, k0 * T, 2 * np, tp, vp);
+	for (k = 0; !st && k < np; k++) {
+		double P = fmax(vp[2 * k], vp[2 * k + 1]); /* fmax ignores one NaN */
+		if (k && isfinite(prev) && isfinite(P) && fabs(prev - P) <= tol * fabs(P)) {
+			*skip = k0 + k - 1;
+			break;
+		}
+		prev = P;
+	}
+	free(tp);
+	if (st)
+		return st;
+	if (k == np)
+		return shcap_error(SHCAP_EINVAL,
+		                   "no periodic state: the peak of D̂ changes by more than %g "
+		                   "(relative) from each period to the next over %d periods",
+		                   tol, np);
+	return 0;
+}
+
+int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_params *par,
+                      struct shcap_lag_result *r)
+{
+	double om = par->omega, T, eps, ta, tb, *tp, lag = 0, sum = 0;
+	int st, K, j;
+
+	*r = (struct shcap_lag_result){ .period = NAN, .t_start = NAN, .t_end = NAN,
+	                                .d_hat_peak = NAN, .d_hat_max = NAN, .phase_lag = NAN,
+	                                .u_lat_mean = NAN, .dN_mean = NAN };
+	if (!(om >= 0) || !isfinite(om))
+		return shcap_error(SHCAP_EINVAL, "Ω = %g: need a finite Ω >= 0", om);
+	if (s->n < 2)
+		return shcap_error(SHCAP_EINVAL, "%zu samples: need at least 2", s->n);
+	if ((st = check_series(s)))
+		return st;
+	if (om == 0)
+		return analyse_steady(s, r);
+
+	T = 2 * M_PI / om;
+	eps = 1e-9 * T;
+	r->period = T;
+	if ((s->n - 1) * T / (s->t[s->n - 1] - s->t[0]) < MIN_SPP)
+		return shcap_error(SHCAP_EINVAL,
+		                   "%.3g samples per period: need at least %d to locate the peaks "
+		                   "of D̂ (write outputs more often)",
+		                   (s->n - 1) * T / (s->t[s->n - 1] - s->t[0]), MIN_SPP);
+	if (par->auto_skip) {
+		if (!(par->tol > 0))
+			return shcap_error(SHCAP_EINVAL, "transient tolerance %g: need > 0", par->tol);
+		if ((st = detect_transient(s, om, par->tol, eps, &r->skip_periods)))
+			return st;
+		r->auto_skip = 1;
+	} else {
+		if (par->skip_periods < 0)
+			return shcap_error(SHCAP_EINVAL, "%d periods to skip: need >= 0",
+			                   par->skip_periods);
+		r->skip_periods = par->skip_periods;
+	}
+	ta = r->skip_periods * T;
+	if (ta < s->t[0] - eps) /* a run that starts late: its first whole period */
+		ta = ceil((s->t[0] - eps) / T) * T;
+	K = (int)floor((s->t[s->n - 1] - ta) / T + 1e-9);
+	if (K < 1)
+		return shcap_error(SHCAP_EINVAL,
+		                   "run too short: it ends at t = %g, %.3g periods after the "
+		                   "transient of %d periods (t = %g); need at least one whole "
+		                   "period (T = %g)",
+		                   s->t[s->n - 1], (s->t[s->n - 1] - ta) / T, r->skip_periods, ta, T);
+	tb = ta + K * T;
+	r->periods = K;
+	r->t_start = ta;
+	r->t_end = tb;
+
+	tp = malloc(4 * (size_t)K * sizeof *tp);
+	if (!tp)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %d periods", K);
+	st = shcap_lag_peaks(s, om, ta, 2 * K, tp, tp + 2 * K);
+	for (j = 0; !st && j < 2 * K; j++) {
+		double v = tp[2 * K + j];
+		if (isnan(v))
+			continue;
+		r->n_peaks++;
+		sum += v;
+		lag += (tp[j] - (ta + j * 0.5 * T)) / T;
+		r->d_hat_max = r->n_peaks == 1 ? v : fmax(r->d_hat_max, v);
+	}
+	free(tp);
+	if (st)
+		return st;
+	if (!r->n_peaks)
+		return shcap_error(SHCAP_EINVAL, "no maximum of D̂ between t = %g and %g", ta, tb);
+	r->d_hat_peak = sum / r->n_peaks;
+	r->phase_lag = lag / r->n_peaks;
+
+	if (s->height) {
+		double ha = value_at(s->t, s->height, s->n, ta, eps);
+		double hb = value_at(s->t, s->height, s->n, tb, eps);
+		r->u_lat_mean = (hb - ha) / (tb - ta);
+	}
+	if (s->dN && (st = periods_mean(s, s->dN, om, ta, K, eps, &r->dN_mean)))
+		return st;
+	return 0;
+}

@@ -1,0 +1,87 @@
+/* Time-series analysis of a run's moments (DESIGN §7): peak deformation, phase lag of the
+ * deformation behind the shear, mean migration velocity and mean normal stress difference
+ * over whole periods after the transient.
+ *
+ * Units as everywhere (DESIGN §1): time in 1/γ̇max, lengths in a, velocities in a γ̇max. The
+ * shear is γ̇(t) = cos(Ω t), so |γ̇| is largest at t_k = k π/Ω, the starts of the half
+ * periods. T = 2π/Ω.
+ *
+ * Which peaks count. D̂ responds to |γ̇| and oscillates at 2Ω: two maxima per period, one
+ * in each half period [t_k, t_k + T/2). In each half period of the averaging window the
+ * peak is the largest local maximum of D̂ whose (interpolated) time falls in it; a smaller
+ * secondary maximum in the same half period is ignored, and a half period without a
+ * maximum (the peak sits on the boundary and was counted in the neighbour) contributes
+ * none. Its phase lag is (t_maxD − t_k)/T with t_k the start of that half period, the
+ * preceding maximum of |γ̇|, so a lag lies in [0, 1/2); lags close to 0 or 1/2 are at the
+ * edge of that convention.
+ *
+ * Interpolation. A local maximum of the samples (D̂_i > D̂_{i−1}, D̂_i >= D̂_{i+1}) is refined
+ * on the polynomial of degree 7 through the 8 samples around it (4 each side of the
+ * interval holding the maximum), maximised in [t_{i−1}, t_{i+1}] by safeguarded Newton
+ * steps. Local, so a kink of D̂ elsewhere (where the farthest surface point jumps from one
+ * tip to another, typically near the minima) does not reach the peak. The error falls as
+ * (samples per period)^-8: for D̂ = A + B cos²(Ω(t − t0)), with B = 0.2, 6e-9 in D̂_peak and
+ * 6e-8 in the lag at 40 samples per period, 2e-6 and 3e-6 at 20; write at least 40
+ * outputs per period for lags to 1e-6. Heights at window ends between samples use the
+ * same polynomial.
+ *
+ * Averages over the window [t_a, t_b] = [N T, (N + P) T], N the periods skipped, P the
+ * whole periods left: u_lat_mean = (h(t_b) − h(t_a))/(t_b − t_a), exact for a height that
+ * is linear plus T-periodic; ΔN_mean the mean of the constant terms of local fits centred
+ * on each of the P periods (drift and harmonics integrate to zero over a period), exact
+ * for a linear drift plus harmonics up to K, whatever the sampling.
+ *
+ * Steady shear (Ω = 0): the window is the final half of the run (from the first sample at
+ * or after its midpoint to the end), d_hat_peak is the final D̂, the phase lag is NaN. */
+#ifndef SHCAP_LAG_H
+#define SHCAP_LAG_H
+
+#include <stddef.h>
+
+#define SHCAP_LAG_TOL 1e-2  /* default relative tolerance of the transient detection */
+
+struct shcap_lag_series {
+	size_t n;             /* number of samples */
+	const double *t;      /* [n] output times, strictly increasing, 1/γ̇max */
+	const double *d_hat;  /* [n] deformation index D̂ */
+	const double *height; /* [n] height of the centre of mass x_c,y, a (NULL: no u_lat) */
+	const double *dN;     /* [n] normal stress difference ΔN (NULL: no dN_mean) */
+};
+
+struct shcap_lag_params {
+	double omega;       /* Ω = ω/γ̇max >= 0; 0 is steady shear */
+	int auto_skip;      /* 1: detect the transient; 0: skip skip_periods periods */
+	int skip_periods;   /* >= 0, used when auto_skip is 0 */
+	double tol;         /* auto_skip: the transient ends with the first period k whose
+	                       largest peak P_k has |P_k − P_{k+1}| <= tol P_{k+1} */
+};
+
+struct shcap_lag_result {
+	double period;      /* T = 2π/Ω (NaN steady), 1/γ̇max */
+	int auto_skip;      /* 1 when skip_periods was detected, 0 when given */
+	int skip_periods;   /* whole periods taken as transient (0 steady) */
+	int periods;        /* whole periods P in the window (0 steady) */
+	int n_peaks;        /* peaks of D̂ averaged (at most 2P; 0 steady) */
+	double t_start, t_end;  /* the window [t_a, t_b], 1/γ̇max */
+	double d_hat_peak;  /* mean of the peak values (steady: final D̂) */
+	double d_hat_max;   /* largest D̂ in the window (peaks; steady: samples) */
+	double phase_lag;   /* mean (t_maxD − t_maxS)/T over the peaks, in [0, 1/2); NaN steady */
+	double u_lat_mean;  /* mean migration velocity, a γ̇max (NaN without height) */
+	double dN_mean;     /* mean ΔN (NaN without dN) */
+};
+
+/* Analyse series s with parameters par into res. Returns 0; SHCAP_EINVAL with a message
+ * for bad input (times not increasing, non-finite values, Ω < 0), too sparse a sampling
+ * (fewer than 7 samples per period), too short a run (less than one whole period after
+ * the transient), a transient that never ends (auto_skip), or no peak found. */
+int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_params *par,
+                      struct shcap_lag_result *res);
+
+/* Peaks of D̂ by the rule above in the nhalf half periods [t_from + j T/2, t_from +
+ * (j+1) T/2), t_from a multiple of T/2: time t_peak[j] and value v_peak[j] (arrays of
+ * nhalf), NaN for a half period without a peak. omega > 0. Returns 0 or SHCAP_EINVAL/
+ * SHCAP_ENOMEM. */
+int shcap_lag_peaks(const struct shcap_lag_series *s, double omega, double t_from,
+                    int nhalf, double *t_peak, double *v_peak);
+
+#endif

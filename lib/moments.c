@@ -1,0 +1,432 @@
+/* Measured quantities of a capsule state by spectral quadrature (DESIGN §7); see
+ * moments.h for definitions and units. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_sf_legendre.h>
+
+#include "moments.h"
+#include "sht.h"
+#include "status.h"
+
+struct shcap_moments_workspace {
+	int p, q, nlat, nlon;
+	size_t np, ncp, ncq;
+	shcap_sht *sht;           /* degree q */
+	double *cq;               /* one field padded to degree q */
+	double *X, *Xt, *Xp, *U;  /* 3 * np each: position, its derivatives, velocity */
+	double *nS;               /* 3 * np: n dS/dΩ = x_θ × x_φ / sin θ */
+	double *dS;               /* np: dS/dΩ */
+	double *g;                /* np: |x − x_c|² on the grid */
+	double *leg;              /* Legendre table for off-grid evaluation, degree p */
+	double *cs;               /* 2 (p+1): cos m φ, sin m φ */
+	const double *coef;       /* position coefficients of the current state */
+	double xc[3];             /* centre of mass of the current state */
+};
+
+shcap_moments_workspace *shcap_moments_alloc(int p, int q)
+{
+	shcap_moments_workspace *w;
+
+	if (p < 1 || q < p || q > SHCAP_SHT_PMAX) {
+		shcap_error(SHCAP_EINVAL, "moments: degrees p = %d, q = %d: need 1 <= p <= q <= %d",
+		            p, q, SHCAP_SHT_PMAX);
+		return NULL;
+	}
+	w = calloc(1, sizeof *w);
+	if (!w) {
+		shcap_error(SHCAP_ENOMEM, "no memory for moments of degree %d", q);
+		return NULL;
+	}
+	w->p = p;
+	w->q = q;
+	w->sht = shcap_sht_alloc(q);
+	if (!w->sht) {
+		free(w);
+		return NULL;
+	}
+	w->nlat = shcap_sht_nlat(w->sht);
+	w->nlon = shcap_sht_nlon(w->sht);
+	w->np = shcap_sht_npoints(w->sht);
+	w->ncp = shcap_sht_ncoef(p);
+	w->ncq = shcap_sht_ncoef(q);
+	w->cq = malloc(w->ncq * sizeof(double));
+	w->X = malloc(17 * w->np * sizeof(double));
+	w->leg = malloc(gsl_sf_legendre_array_n(p) * sizeof(double));
+	w->cs = malloc(2 * (size_t)(p + 1) * sizeof(double));
+	if (!w->cq || !w->X || !w->leg || !w->cs) {
+		shcap_moments_free(w);
+		shcap_error(SHCAP_ENOMEM, "no memory for moments of degree %d", q);
+		return NULL;
+	}
+	w->Xt = w->X + 3 * w->np;
+	w->Xp = w->Xt + 3 * w->np;
+	w->U = w->Xp + 3 * w->np;
+	w->nS = w->U + 3 * w->np;
+	w->dS = w->nS + 3 * w->np;
+	w->g = w->dS + w->np;
+	return w;
+}
+
+void shcap_moments_free(shcap_moments_workspace *w)
+{
+	if (!w)
+		return;
+	shcap_sht_free(w->sht);
+	free(w->cq);
+	free(w->X);
+	free(w->leg);
+	free(w->cs);
+	free(w);
+}
+
+int shcap_moments_degree(const shcap_moments_workspace *w) { return w->p; }
+int shcap_moments_fine_degree(const shcap_moments_workspace *w) { return w->q; }
+
+/* Synthesise the three components of a degree-p vector field on the degree-q grid. */
+static void synth3(shcap_moments_workspace *w, const double *coef, double *f, double *ft,
+                   double *fp)
+{
+	for (int c = 0; c < 3; c++) {
+		shcap_sht_resize(w->p, coef + c * w->ncp, w->q, w->cq);
+		shcap_sht_synthesise_grad(w->sht, w->cq, f + c * w->np, ft ? ft + c * w->np : NULL,
+		                          fp ? fp + c * w->np : NULL);
+	}
+}
+
+/* The position x(ŷ) of the current state at the unit vector ŷ of the parameter sphere,
+ * O(p^2): one Legendre table for the three components (basis of sht.h, as
+ * shcap_sht_eval). Returns 0 or a GSL status. */
+static int position_at(shcap_moments_workspace *w, const double y[3], double x[3])
+{
+	int p = w->p, n, m, st;
+	double ct = fmax(-1.0, fmin(1.0, y[2])), rho = hypot(y[0], y[1]);
+	double c1 = rho > 0 ? y[0] / rho : 1.0, s1 = rho > 0 ? y[1] / rho : 0.0;
+	double *cm = w->cs, *sm = w->cs + p + 1;
+
+	st = gsl_sf_legendre_array_e(GSL_SF_LEGENDRE_SPHARM, p, ct, 1.0, w->leg);
+	if (st)
+		return st;
+	cm[0] = 1, sm[0] = 0;
+	for (m = 1; m <= p; m++) {
+		cm[m] = cm[m - 1] * c1 - sm[m - 1] * s1;
+		sm[m] = sm[m - 1] * c1 + cm[m - 1] * s1;
+	}
+	for (int c = 0; c < 3; c++) {
+		const double *a = w->coef + c * w->ncp;
+		double sum = 0;
+		for (m = 0; m <= p; m++) {
+			double part = 0;
+			for (n = m; n <= p; n++) {
+				double Pv = w->leg[gsl_sf_legendre_array_index(n, m)];
+				part += Pv * (m ? cm[m] * a[n * n + n + m] + sm[m] * a[n * n + n - m]
+				                : a[n * n + n]);
+			}
+			sum += m ? M_SQRT2 * part : part;
+		}
+		x[c] = sum;
+	}
+	return 0;
+}
+
+/* s |x(ŷ) − x_c|², s = ±1, at ŷ = normalise(y0 + a e1 + b e2). */
+static double chart_value(shcap_moments_workspace *w, double s, const double y0[3],
+                          const double e1[3], const double e2[3], double a, double b,
+                          double ynew[3])
+{
+	double y[3], x[3], r = 0, g = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		y[i] = y0[i] + a * e1[i] + b * e2[i];
+		r += y[i] * y[i];
+	}
+	r = sqrt(r);
+	for (i = 0; i < 3; i++)
+		y[i] /= r;
+	if (ynew)
+		memcpy(ynew, y, sizeof y);
+	if (position_at(w, y, x))
+		return NAN;
+	for (i = 0; i < 3; i++)
+		g += (x[i] - w->xc[i]) * (x[i] - w->xc[i]);
+	return s * g;
+}
+
+static void tangents(const double y[3], double e1[3], double e2[3])
+{
+	double a[3] = { 0, 0, 1 }, d, r = 0;
+	int i;
+
+	if (fabs(y[2]) > 0.9)
+		a[0] = 1, a[2] = 0;
+	d = a[0] * y[0] + a[1] * y[1] + a[2] * y[2];
+	for (i = 0; i < 3; i++) {
+		e1[i] = a[i] - d * y[i];
+		r += e1[i] * e1[i];
+	}
+	r = sqrt(r);
+	for (i = 0; i < 3; i++)
+		e1[i] /= r;
+	e2[0] = y[1] * e1[2] - y[2] * e1[1];
+	e2[1] = y[2] * e1[0] - y[0] * e1[2];
+	e2[2] = y[0] * e1[1] - y[1] * e1[0];
+}
+
+/* Maximise s |x − x_c|² over the parameter sphere from ŷ = y: Newton steps in a local
+ * chart (re-centred at every step, so the poles are ordinary points), with central
+ * differences of step H for gradient and Hessian and a trust radius that falls back to
+ * gradient steps where the Hessian is not definite. Returns the maximum of s g. The
+ * extremal value is second-order in the position error, so the O(H²) difference error
+ * leaves it exact to round-off. */
+static double refine_extremum(shcap_moments_workspace *w, double s, double y[3])
+{
+	const double H = 1e-4;
+	double trust = M_PI / (w->q + 1), F0 = chart_value(w, s, y, y, y, 0, 0, NULL);
+	double e1[3], e2[3];
+
+	for (int it = 0; it < 100 && isfinite(F0); it++) {
+		double fp0, fm0, f0p, f0m, fpp, fpm, fmp, fmm, g1, g2, h11, h22, h12, det, d1, d2;
+		double len, ytry[3];
+
+		tangents(y, e1, e2);
+		fp0 = chart_value(w, s, y, e1, e2, H, 0, NULL);
+		fm0 = chart_value(w, s, y, e1, e2, -H, 0, NULL);
+		f0p = chart_value(w, s, y, e1, e2, 0, H, NULL);
+		f0m = chart_value(w, s, y, e1, e2, 0, -H, NULL);
+		fpp = chart_value(w, s, y, e1, e2, H, H, NULL);
+		fpm = chart_value(w, s, y, e1, e2, H, -H, NULL);
+		fmp = chart_value(w, s, y, e1, e2, -H, H, NULL);
+		fmm = chart_value(w, s, y, e1, e2, -H, -H, NULL);
+		g1 = (fp0 - fm0) / (2 * H);
+		g2 = (f0p - f0m) / (2 * H);
+		h11 = (fp0 - 2 * F0 + fm0) / (H * H);
+		h22 = (f0p - 2 * F0 + f0m) / (H * H);
+		h12 = (fpp - fpm - fmp + fmm) / (4 * H * H);
+		det = h11 * h22 - h12 * h12;
+		if (!(hypot(g1, g2) > 0))
+			break;
+		if (h11 < 0 && det > 0) {
+			d1 = -(h22 * g1 - h12 * g2) / det;
+			d2 = -(h11 * g2 - h12 * g1) / det;
+		} else {
+			double gn = hypot(g1, g2);
+			d1 = trust * g1 / gn;
+			d2 = trust * g2 / gn;
+		}
+		len = hypot(d1, d2);
+		if (len > trust)
+			d1 *= trust / len, d2 *= trust / len, len = trust;
+		for (;;) {
+			double Ft = chart_value(w, s, y, e1, e2, d1, d2, ytry);
+			if (Ft >= F0) {
+				memcpy(y, ytry, sizeof ytry);
+				F0 = Ft;
+				break;
+			}
+			d1 *= 0.25, d2 *= 0.25, len *= 0.25;
+			if (len < 1e-13)
+				break;
+		}
+		if (len < 1e-10)
+			break;
+		trust = fmin(fmax(trust, 2 * len), 0.5);
+	}
+	return F0;
+}
+
+/* Local extremum of s g on the grid, with neighbours across the poles. */
+static int grid_extremum(const shcap_moments_workspace *w, double s, int j, int k)
+{
+	int nlat = w->nlat, nlon = w->nlon;
+	double v = s * w->g[(size_t)j * nlon + k];
+
+	for (int dj = -1; dj <= 1; dj++)
+		for (int dk = -1; dk <= 1; dk++) {
+			int jj = j + dj, kk = k + dk;
+			if (!dj && !dk)
+				continue;
+			if (jj < 0 || jj >= nlat) /* over the pole: same row, opposite meridian */
+				jj = jj < 0 ? 0 : nlat - 1, kk += nlon / 2;
+			kk = ((kk % nlon) + nlon) % nlon;
+			if (s * w->g[(size_t)jj * nlon + kk] > v)
+				return 0;
+		}
+	return 1;
+}
+
+#define NCAND 4 /* grid extrema refined: the best few, in case a lower one rises higher */
+
+/* The largest s g over the spectral surface. */
+static double surface_extremum(shcap_moments_workspace *w, double s)
+{
+	size_t cand[NCAND];
+	int nc = 0, j, k, c;
+	double best = -INFINITY;
+	const double *ct = shcap_sht_cos_theta(w->sht), *st = shcap_sht_sin_theta(w->sht);
+
+	for (j = 0; j < w->nlat; j++)
+		for (k = 0; k < w->nlon; k++) {
+			size_t i = (size_t)j * w->nlon + k;
+			double v = s * w->g[i];
+			if (!grid_extremum(w, s, j, k))
+				continue;
+			/* keep the NCAND best, in descending order of s g */
+			if (nc < NCAND)
+				c = nc++;
+			else if (v > s * w->g[cand[NCAND - 1]])
+				c = NCAND - 1;
+			else
+				continue;
+			for (; c > 0 && s * w->g[cand[c - 1]] < v; c--)
+				cand[c] = cand[c - 1];
+			cand[c] = i;
+		}
+	for (c = 0; c < nc; c++) {
+		int jj = (int)(cand[c] / w->nlon), kk = (int)(cand[c] % w->nlon);
+		double phi = shcap_sht_phi(w->sht, kk);
+		double y[3] = { st[jj] * cos(phi), st[jj] * sin(phi), ct[jj] };
+		double v = refine_extremum(w, s, y);
+		best = fmax(best, fmax(v, s * w->g[cand[c]]));
+	}
+	return s * best;
+}
+
+int shcap_moments_eval(shcap_moments_workspace *w, double t, double gamma, double ca,
+                       const double *x_coef, const double *u_coef, const double *f,
+                       struct shcap_moments *out)
+{
+	const size_t np = w->np;
+	const double *sn = shcap_sht_sin_theta(w->sht);
+	double V = 0, A = 0, xs[3] = { 0 }, xc[3] = { 0 }, I[3] = { 0 };
+	size_t i;
+	int j, k, a, b;
+
+	if (f && !(ca > 0 && isfinite(ca)))
+		return shcap_error(SHCAP_EINVAL, "moments: capillary number %g, need > 0", ca);
+	memset(out, 0, sizeof *out);
+	out->t = t;
+	out->gamma = gamma;
+	synth3(w, x_coef, w->X, w->Xt, w->Xp);
+	for (i = 0; i < np; i++) {
+		const double *xt = w->Xt, *xp = w->Xp;
+		double is = 1.0 / sn[i / w->nlon], n0, n1, n2;
+		n0 = (xt[np + i] * xp[2 * np + i] - xt[2 * np + i] * xp[np + i]) * is;
+		n1 = (xt[2 * np + i] * xp[i] - xt[i] * xp[2 * np + i]) * is;
+		n2 = (xt[i] * xp[np + i] - xt[np + i] * xp[i]) * is;
+		w->nS[i] = n0, w->nS[np + i] = n1, w->nS[2 * np + i] = n2;
+		w->dS[i] = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+	}
+
+	/* Area and surface centroid first: the centroid is the origin of the other moments,
+	 * which keeps a capsule far from the coordinate origin free of cancellation. */
+	for (j = 0; j < w->nlat; j++) {
+		double wj = shcap_sht_area_weight(w->sht, j);
+		for (k = 0; k < w->nlon; k++) {
+			i = (size_t)j * w->nlon + k;
+			A += wj * w->dS[i];
+			for (a = 0; a < 3; a++)
+				xs[a] += wj * w->dS[i] * w->X[a * np + i];
+		}
+	}
+	for (a = 0; a < 3; a++)
+		xs[a] /= A;
+	/* V = (1/3) ∫ r·n dS and ∫ |r|² n dS = 2 V (x_c − x_s), r = x − x_s */
+	for (j = 0; j < w->nlat; j++) {
+		double wj = shcap_sht_area_weight(w->sht, j);
+		for (k = 0; k < w->nlon; k++) {
+			double r[3], rn = 0, rr = 0;
+			i = (size_t)j * w->nlon + k;
+			for (a = 0; a < 3; a++) {
+				r[a] = w->X[a * np + i] - xs[a];
+				rn += r[a] * w->nS[a * np + i];
+				rr += r[a] * r[a];
+			}
+			V += wj * rn;
+			for (a = 0; a < 3; a++)
+				xc[a] += wj * rr * w->nS[a * np + i];
+		}
+	}
+	V /= 3;
+	if (!(V > 0) || !isfinite(V) || !isfinite(A))
+		return shcap_error(SHCAP_ENUMERIC,
+		                   "moments: volume %g: surface inverted, degenerate or not finite", V);
+	for (a = 0; a < 3; a++)
+		xc[a] = xs[a] + xc[a] / (2 * V);
+	out->volume = V;
+	out->area = A;
+	memcpy(out->centroid, xc, sizeof xc);
+	memcpy(out->surface_centroid, xs, sizeof xs);
+	memcpy(w->xc, xc, sizeof xc);
+
+	/* about x_c: g = |r|² for D̂, the shear-plane second moment, velocity, dipole */
+	{
+		double Us[3] = { 0 }, M[3][3] = { { 0 } };
+		if (u_coef)
+			synth3(w, u_coef, w->U, NULL, NULL);
+		for (j = 0; j < w->nlat; j++) {
+			double wj = shcap_sht_area_weight(w->sht, j);
+			for (k = 0; k < w->nlon; k++) {
+				double r[3], rn = 0, un = 0;
+				i = (size_t)j * w->nlon + k;
+				for (a = 0; a < 3; a++) {
+					r[a] = w->X[a * np + i] - xc[a];
+					rn += r[a] * w->nS[a * np + i];
+				}
+				w->g[i] = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+				I[0] += wj * r[0] * r[0] * rn;
+				I[1] += wj * r[0] * r[1] * rn;
+				I[2] += wj * r[1] * r[1] * rn;
+				if (u_coef) {
+					for (a = 0; a < 3; a++)
+						un += w->U[a * np + i] * w->nS[a * np + i];
+					for (a = 0; a < 3; a++)
+						Us[a] += wj * r[a] * un;
+				}
+				if (f)
+					for (a = 0; a < 3; a++)
+						for (b = 0; b < 3; b++)
+							M[a][b] -= wj * f[a * np + i] * r[b] * w->dS[i];
+			}
+		}
+		for (a = 0; a < 3; a++)
+			out->velocity[a] = u_coef ? Us[a] / V : NAN;
+		out->u_lat = out->velocity[1];
+		out->u_slip = gamma * xc[1] - out->velocity[0];
+		if (f) {
+			double tr = (M[0][0] + M[1][1] + M[2][2]) / 3;
+			for (a = 0; a < 3; a++)
+				for (b = 0; b < 3; b++) {
+					out->dipole[a][b] = M[a][b];
+					out->stresslet[a][b] = 0.5 * (M[a][b] + M[b][a]) - (a == b ? tr : 0);
+				}
+			out->dN = (M[0][0] - 2 * M[1][1] + M[2][2]) / (ca * V);
+		} else {
+			for (a = 0; a < 3; a++)
+				for (b = 0; b < 3; b++)
+					out->dipole[a][b] = out->stresslet[a][b] = NAN;
+			out->dN = NAN;
+		}
+	}
+
+	/* Taylor parameter from the x–y block [I0 I1; I1 I2] / 5 of the second moment */
+	{
+		double ixx = I[0] / 5, ixy = I[1] / 5, iyy = I[2] / 5;
+		double m = 0.5 * (ixx + iyy), d = hypot(0.5 * (ixx - iyy), ixy);
+		out->taylor_l = sqrt(5 * (m + d) / V);
+		out->taylor_b = sqrt(5 * fmax(m - d, 0) / V);
+		out->d_taylor = (out->taylor_l - out->taylor_b) / (out->taylor_l + out->taylor_b);
+		out->inclination = 0.5 * atan2(2 * ixy, ixx - iyy);
+	}
+
+	w->coef = x_coef;
+	out->l_max = sqrt(surface_extremum(w, 1.0));
+	out->l_min = sqrt(surface_extremum(w, -1.0));
+	w->coef = NULL;
+	out->d_hat = (out->l_max - out->l_min) / (out->l_max + out->l_min);
+	if (!isfinite(out->d_hat) || !isfinite(out->d_taylor) || !isfinite(xc[0] + xc[1] + xc[2]))
+		return shcap_error(SHCAP_ENUMERIC, "moments: non-finite shape measures");
+	return 0;
+}

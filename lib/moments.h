@@ -1,0 +1,81 @@
+/* Measured quantities of one capsule state (DESIGN §7): volume, area, centroids, capsule
+ * velocity, elastic stresslet, normal stress difference, deformation index and Taylor
+ * parameter, all by spectral quadrature on the grid of a degree q >= p.
+ *
+ * Units (DESIGN §1): lengths in a, times in 1/γ̇max, velocities in a γ̇max, tensions in Gs,
+ * loads in Gs/a. Inputs: position coefficients x_coef and surface velocity coefficients
+ * u_coef, 3 x (p+1)^2 doubles each, component-major (x, y, z), basis of sht.h; the
+ * membrane load f on the degree-q grid, 3 x npoints(q), component-major, as
+ * shcap_membrane_load() returns it (the load the membrane exerts on the fluid).
+ *
+ * Quadrature: n dS = (x_θ × x_φ / sin θ) dΩ, and x_θ × x_φ / sin θ = cof(∇x) x̂ is a
+ * polynomial of degree 2p − 1 on the unit sphere, so the integrands of the volume (degree
+ * 3p − 1), centre of mass (4p − 1) and volume second moment (5p − 1) are band-limited and
+ * integrated exactly when 2q + 1 reaches that degree: q = 2p makes the volume and centre
+ * of mass exact to round-off for any surface of degree p. The area, surface centroid and
+ * stresslet involve |x_θ × x_φ| and converge spectrally in q.
+ *
+ * A handle holds the transform of degree q and scratch: one handle per thread. */
+#ifndef SHCAP_MOMENTS_H
+#define SHCAP_MOMENTS_H
+
+typedef struct shcap_moments_workspace shcap_moments_workspace;
+
+struct shcap_moments {
+	double t;                   /* time, 1/γ̇max (as passed) */
+	double gamma;               /* shear rate γ̇(t)/γ̇max (as passed) */
+	double volume;              /* V = (1/3) ∫ x·n dS, a^3 */
+	double area;                /* ∫ dS, a^2 */
+	double centroid[3];         /* centre of mass x_c = (1/2V) ∫ |x|² n dS, a */
+	double surface_centroid[3]; /* ∫ x dS / ∫ dS, a */
+	/* Velocity of the centre of mass, U = dx_c/dt = (1/V) ∫ (x − x_c)(u·n) dS, a γ̇max
+	 * (Reynolds transport; equals DESIGN's (1/V) ∫ x (u·n) dS when ∫ u·n dS = 0).
+	 * NaN without u. */
+	double velocity[3];
+	double u_lat;               /* U_y, a γ̇max */
+	double u_slip;              /* γ̇(t) h_cw − U_x, h_cw = x_c,y, a γ̇max */
+	/* Elastic force dipole M_ij = −∫ f_i (x_j − x_c,j) dS, Gs a^2, row-major [i][j];
+	 * stresslet S = sym(M) − (tr M/3) I; NaN without f. */
+	double dipole[3][3];
+	double stresslet[3][3];
+	/* Normal stress difference ΔN = (N1 − N2)/(μ φ γ̇max) with particle stress
+	 * σ_ij = −(1/V_box) ∫ f_i x_j dS, φ = V/V_box:
+	 *     ΔN = −(1/(Ca V)) ∫ (f_x x − 2 f_y y + f_z z) dS = (M_xx − 2 M_yy + M_zz)/(Ca V),
+	 * dimensionless; the moments are taken about x_c, which is the same for a force-free
+	 * load and removes the origin from the round-off. Positive when the capsule is
+	 * stretched along the flow (x) and compressed along the wall normal (y), the usual
+	 * sign for a deformed capsule in shear. The isotropic tension drops out. NaN without f. */
+	double dN;
+	/* Deformation index D̂ = (L'max − L'min)/(L'max + L'min), L' = |x − x_c| extremised over
+	 * the spectral surface (grid extremum refined by Newton steps), dimensionless. */
+	double d_hat;
+	double l_max, l_min;        /* L'max, L'min, a */
+	/* Taylor parameter D = (L − B)/(L + B) of the equivalent ellipsoid of the volume's
+	 * second moment I_ij = ∫_V r_i r_j dV = (1/5) ∫ r_i r_j (r·n) dS, r = x − x_c, in the
+	 * shear plane: L, B = sqrt(5 λ/V), λ the eigenvalues of the x–y block of I (an
+	 * ellipsoid of semi-axes a_i has ∫ x_i² dV = V a_i²/5). */
+	double d_taylor;
+	double taylor_l, taylor_b;  /* L, B, a */
+	/* Inclination of the L axis to the flow direction x in the shear plane, radians in
+	 * (−π/2, π/2], positive towards +y. */
+	double inclination;
+};
+
+/* Handle for surface degree p and quadrature degree q >= p (1 <= p). NULL with
+ * shcap_errmsg() on failure. */
+shcap_moments_workspace *shcap_moments_alloc(int p, int q);
+void shcap_moments_free(shcap_moments_workspace *w);
+
+int shcap_moments_degree(const shcap_moments_workspace *w);      /* p */
+int shcap_moments_fine_degree(const shcap_moments_workspace *w); /* q */
+
+/* Moments of one state at time t with shear rate gamma = γ̇(t)/γ̇max and capillary number
+ * ca (used only for ΔN; must be > 0 when f is given). x_coef (3 x (p+1)^2) required;
+ * u_coef (3 x (p+1)^2) and f (3 x npoints(q)) may be NULL, leaving the quantities that
+ * need them NaN. Returns 0, SHCAP_EINVAL for a bad ca, or SHCAP_ENUMERIC when the surface
+ * degenerates (non-positive volume, non-finite values). */
+int shcap_moments_eval(shcap_moments_workspace *w, double t, double gamma, double ca,
+                       const double *x_coef, const double *u_coef, const double *f,
+                       struct shcap_moments *out);
+
+#endif

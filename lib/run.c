@@ -1,0 +1,282 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "membrane.h"
+#include "run.h"
+#include "status.h"
+
+static const char *law_name(int law)
+{
+	return law == SHCAP_LAW_SKALAK ? "skalak" : "neo-hookean";
+}
+
+int shcap_scene_write(shcap_h5 *f, const struct shcap_run_params *par)
+{
+	const struct shcap_scene *s = &par->scene;
+	const char *g = "/scene";
+	int st;
+
+	if ((st = shcap_h5_mkgroup(f, g)) ||
+	    (st = shcap_h5_set_double(f, g, "ca", s->ca, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "omega", s->omega, "1")) ||
+	    (st = shcap_h5_set_int(f, g, "wall", s->wall, NULL)) ||
+	    (st = shcap_h5_set_string(f, g, "law", law_name(s->law))) ||
+	    (st = shcap_h5_set_double(f, g, "skalak_c", s->skalak_c, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "height", par->height, "a")) ||
+	    (st = shcap_h5_set_double(f, g, "t_end", par->t_end, "1/gamma_max")) ||
+	    (st = shcap_h5_set_double(f, g, "dt_out", par->dt_out, "1/gamma_max")) ||
+	    (st = shcap_h5_set_double(f, g, "tol", par->tol, "a")) ||
+	    (st = shcap_h5_set_string(f, g, "method", shcap_method_name(par->method))) ||
+	    (st = shcap_h5_set_double(f, g, "max_volume_drift", par->limits.max_volume_drift, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "max_top_energy", par->limits.max_top_energy, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "min_step", par->limits.min_step, "1/gamma_max")))
+		return st;
+	return 0;
+}
+
+int shcap_scene_read(shcap_h5 *f, struct shcap_run_params *par)
+{
+	const char *g = "/scene";
+	char *law = NULL, *method = NULL;
+	long wall;
+	int st;
+
+	memset(par, 0, sizeof *par);
+	if (!shcap_h5_has(f, g))
+		return shcap_error(SHCAP_EFORMAT, "no group /scene");
+	if ((st = shcap_h5_get_double(f, g, "ca", &par->scene.ca)) ||
+	    (st = shcap_h5_get_double(f, g, "omega", &par->scene.omega)) ||
+	    (st = shcap_h5_get_int(f, g, "wall", &wall)) ||
+	    (st = shcap_h5_get_string(f, g, "law", &law)) ||
+	    (st = shcap_h5_get_double(f, g, "skalak_c", &par->scene.skalak_c)) ||
+	    (st = shcap_h5_get_double(f, g, "height", &par->height)) ||
+	    (st = shcap_h5_get_double(f, g, "t_end", &par->t_end)) ||
+	    (st = shcap_h5_get_double(f, g, "dt_out", &par->dt_out)) ||
+	    (st = shcap_h5_get_double(f, g, "tol", &par->tol)) ||
+	    (st = shcap_h5_get_string(f, g, "method", &method)) ||
+	    (st = shcap_h5_get_double(f, g, "max_volume_drift", &par->limits.max_volume_drift)) ||
+	    (st = shcap_h5_get_double(f, g, "max_top_energy", &par->limits.max_top_energy)) ||
+	    (st = shcap_h5_get_double(f, g, "min_step", &par->limits.min_step)))
+		goto done;
+	par->scene.wall = wall != 0;
+	par->scene.law = !strcmp(law, "skalak") ? SHCAP_LAW_SKALAK : SHCAP_LAW_NEOHOOKEAN;
+	par->method = shcap_method_parse(method);
+	if (strcmp(law, "skalak") && strcmp(law, "neo-hookean"))
+		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown law '%s'", law);
+	else if (par->method < 0)
+		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown method '%s'", method);
+	else if (!(par->scene.ca > 0) || !(par->scene.omega >= 0) || !isfinite(par->scene.omega) ||
+	         !(par->t_end >= 0) || !(par->dt_out > 0) || !(par->tol > 0))
+		st = shcap_error(SHCAP_EFORMAT, "/scene: a parameter is out of range");
+done:
+	free(law);
+	free(method);
+	return st;
+}
+
+int shcap_state_count(shcap_h5 *f, size_t *n)
+{
+	return shcap_h5_series_length(f, "/state/t", n);
+}
+
+int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
+                     double *h)
+{
+	int st;
+
+	if ((st = shcap_h5_series_read_row(f, "/state/t", i, t, 1)) ||
+	    (st = shcap_h5_series_read_row(f, "/state/x", i, x, 3 * ncoef)) ||
+	    (u && (st = shcap_h5_series_read_row(f, "/state/u", i, u, 3 * ncoef))) ||
+	    (h && (st = shcap_h5_series_read_row(f, "/state/h", i, h, 1))))
+		return st;
+	return 0;
+}
+
+static int state_create(shcap_h5 *f, size_t ncoef)
+{
+	size_t dims[2] = { 3, ncoef };
+	int st;
+
+	if ((st = shcap_h5_mkgroup(f, "/state")) ||
+	    (st = shcap_h5_series_create(f, "/state/x", 2, dims, "a")) ||
+	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, "a gamma_max")) ||
+	    (st = shcap_h5_series_create(f, "/state/h", 0, NULL, "1/gamma_max")) ||
+	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
+	    (st = shcap_h5_set_int(f, "/state", "complete", 0, NULL)))
+		return st;
+	return 0;
+}
+
+/* /state/t is appended last, so its length counts the complete states */
+static int state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
+                        const double *u, double h)
+{
+	int st;
+
+	if ((st = shcap_h5_series_append(f, "/state/x", x, 3 * ncoef)) ||
+	    (st = shcap_h5_series_append(f, "/state/u", u, 3 * ncoef)) ||
+	    (st = shcap_h5_series_append(f, "/state/h", &h, 1)) ||
+	    (st = shcap_h5_series_append(f, "/state/t", &t, 1)))
+		return st;
+	return shcap_h5_flush(f);
+}
+
+/* Realign the series of a partial file on /state/t (a kill between appends). */
+static int state_realign(shcap_h5 *f, size_t *n)
+{
+	const char *names[] = { "/state/x", "/state/u", "/state/h" };
+	int st = shcap_state_count(f, n);
+
+	for (int i = 0; i < 3 && !st; i++) {
+		size_t len;
+		if (!(st = shcap_h5_series_length(f, names[i], &len)) && len < *n)
+			*n = len;
+	}
+	for (int i = 0; i < 3 && !st; i++)
+		st = shcap_h5_series_truncate(f, names[i], *n);
+	if (!st)
+		st = shcap_h5_series_truncate(f, "/state/t", *n);
+	if (!st && *n == 0)
+		st = shcap_error(SHCAP_EFORMAT, "no state to resume from");
+	return st;
+}
+
+static int same_scene(const struct shcap_run_params *a, const struct shcap_run_params *b)
+{
+	if (a->scene.ca != b->scene.ca || a->scene.omega != b->scene.omega ||
+	    a->scene.wall != b->scene.wall || a->scene.law != b->scene.law ||
+	    a->scene.skalak_c != b->scene.skalak_c || a->dt_out != b->dt_out ||
+	    a->tol != b->tol || a->method != b->method)
+		return shcap_error(SHCAP_EINVAL, "--resume: the parameters differ from the "
+		                   "run's /scene (Ca %g, Omega %g, method %s, tol %g, dt-out %g)",
+		                   b->scene.ca, b->scene.omega, shcap_method_name(b->method),
+		                   b->tol, b->dt_out);
+	return 0;
+}
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int write_record(shcap_h5 *f, const struct shcap_run_report *r, const char *status)
+{
+	const char *g = "/run";
+	const struct shcap_stepper_stats *s = &r->stats;
+	int st;
+
+	if ((st = shcap_h5_mkgroup(f, g)) ||
+	    (st = shcap_h5_set_int(f, g, "steps", s->steps, NULL)) ||
+	    (st = shcap_h5_set_int(f, g, "rejected", s->rejected, NULL)) ||
+	    (st = shcap_h5_set_int(f, g, "rhs_evals", s->rhs_evals, NULL)) ||
+	    (st = shcap_h5_set_double(f, g, "wall_seconds", r->wall_seconds, "s")) ||
+	    (st = shcap_h5_set_double(f, g, "h_min", isfinite(s->h_min) ? s->h_min : 0, "1/gamma_max")) ||
+	    (st = shcap_h5_set_double(f, g, "volume_drift", s->volume0 > 0 ? fabs(s->volume / s->volume0 - 1) : 0, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "top_energy", s->top_energy, "1")) ||
+	    (st = shcap_h5_set_double(f, g, "t_reached", r->t, "1/gamma_max")) ||
+	    (st = shcap_h5_set_int(f, g, "threads", r->threads, NULL)) ||
+	    (st = shcap_h5_set_string(f, g, "status", status)))
+		return st;
+	return shcap_h5_flush(f);
+}
+
+/* Start: a fresh run writes the scene and state 0; a resumed one reads its last state. */
+static int start(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_params *par,
+                 int resume, shcap_capsule *cap, double *t, double *x, double *u,
+                 double *h, size_t *n)
+{
+	struct shcap_run_params stored;
+	int st;
+
+	if (!resume) {
+		memcpy(x, mesh->x0, 3 * mesh->ncoef * sizeof *x);
+		*t = 0, *h = 0, *n = 1;
+		if ((st = shcap_scene_write(f, par)) || (st = state_create(f, mesh->ncoef)) ||
+		    (st = shcap_capsule_velocity(cap, 0, x, u)))
+			return st;
+		return state_append(f, mesh->ncoef, 0, x, u, 0);
+	}
+	if ((st = shcap_scene_read(f, &stored)) || (st = same_scene(par, &stored)) ||
+	    (st = state_realign(f, n)))
+		return st;
+	if (par->t_end != stored.t_end &&
+	    (st = shcap_h5_set_double(f, "/scene", "t_end", par->t_end, "1/gamma_max")))
+		return st;
+	return shcap_state_read(f, mesh->ncoef, *n - 1, t, x, NULL, h);
+}
+
+int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
+                      const struct shcap_run_params *par, int resume,
+                      volatile sig_atomic_t *stop,
+                      void (*progress)(void *, double, const struct shcap_stepper_stats *),
+                      void *ctx, struct shcap_run_report *report)
+{
+	size_t nc = mesh->ncoef, n = 0, k;
+	double *x = malloc(6 * nc * sizeof *x), *u = x + 3 * nc, t = 0, h = 0, t0 = now();
+	shcap_capsule *cap = NULL;
+	shcap_stepper *stp = NULL;
+	int st;
+	char status[600];
+
+	memset(report, 0, sizeof *report);
+#ifdef _OPENMP
+	report->threads = omp_get_max_threads();
+#else
+	report->threads = 1;
+#endif
+	if (!x)
+		return shcap_error(SHCAP_ENOMEM, "no memory for the state");
+	cap = shcap_capsule_alloc(mesh->p, mesh->q, mesh->ref, &par->scene);
+	stp = cap ? shcap_stepper_alloc(cap, par->method, par->tol, &par->limits) : NULL;
+	if (!stp) {
+		st = SHCAP_EINVAL;
+		goto done;
+	}
+	shcap_stepper_set_progress(stp, progress, ctx);
+	shcap_stepper_set_volume0(stp, shcap_capsule_volume(cap, mesh->x0));
+	if ((st = start(f, mesh, par, resume, cap, &t, x, u, &h, &n)))
+		goto done;
+	/* outputs at k dt_out (computed, not accumulated) and at t_end */
+	for (k = n; !st; k++) {
+		double t1 = fmin(k * par->dt_out, par->t_end);
+		if (t >= par->t_end)
+			break;
+		if (t1 <= t)
+			continue;
+		st = shcap_stepper_advance(stp, &t, t1, x, &h, stop);
+		if (st)
+			break;
+		if ((st = shcap_capsule_velocity(cap, t, x, u)) ||
+		    (st = state_append(f, nc, t, x, u, h)))
+			break;
+		n++;
+	}
+done:
+	report->stats = stp ? *shcap_stepper_stats(stp) : report->stats;
+	report->wall_seconds = now() - t0;
+	report->t = t;
+	report->outputs = n;
+	if (!st)
+		snprintf(status, sizeof status, "complete");
+	else
+		snprintf(status, sizeof status, "%s: %s", shcap_strerror(st), shcap_errmsg());
+	if (n > 0) {
+		int s2 = write_record(f, report, status);
+		if (!st && !s2)
+			s2 = shcap_h5_set_int(f, "/state", "complete", 1, NULL);
+		if (!st)
+			st = s2;
+	}
+	shcap_stepper_free(stp);
+	shcap_capsule_free(cap);
+	free(x);
+	return st;
+}

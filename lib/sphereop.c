@@ -1,0 +1,264 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_linalg.h>
+
+#include "sht.h"
+#include "sphereop.h"
+#include "status.h"
+#include "vsh.h"
+
+struct shcap_sphereop {
+	int p;
+	double *blk;  /* (p+2) x 4: radial/poloidal blocks; top degrees use blk[0] only */
+	double *tor;  /* p+2 toroidal rates */
+	double max_rate;
+	shcap_vsh *vsh;
+	double *a, *b, *c, *tmp; /* scratch: 3 x ncoef(p+1) and 3 x ncoef(p) */
+};
+
+/* Is ref_coef a sphere: degree-1 map a multiple of the identity, nothing above? */
+static int is_sphere(int p, const double *ref)
+{
+	size_t nc = shcap_sht_ncoef(p);
+	double s = sqrt(3 / (4 * M_PI)), A[9], r, dev = 0;
+	int col[3] = { shcap_sht_index(1, 1), shcap_sht_index(1, -1), shcap_sht_index(1, 0) };
+
+	for (int k = 0; k < 3; k++)
+		for (int l = 0; l < 3; l++)
+			A[3 * k + l] = ref[k * nc + col[l]] / s;
+	r = (A[0] + A[4] + A[8]) / 3;
+	for (int k = 0; k < 9; k++)
+		dev = fmax(dev, fabs(A[k] - (k % 4 == 0 ? r : 0)));
+	for (int k = 0; k < 3; k++)
+		for (size_t i = 4; i < nc; i++)
+			dev = fmax(dev, fabs(ref[k * nc + i]));
+	return r > 0 && dev <= 1e-10 * r;
+}
+
+/* Response of the elastic velocity to one VSH perturbation (coefficient idx of field
+ * which = 0 radial, 1 poloidal, 2 toroidal, top: radial J and poloidal 1 together). */
+static int respond(shcap_sphereop *op, shcap_capsule *cap, const double *ref, int J,
+                   int which, double eps, double *x, double *u)
+{
+	size_t ncP = shcap_sht_ncoef(op->p + 1), nc = shcap_sht_ncoef(op->p);
+	int idx = shcap_sht_index(J, 0), st;
+
+	memset(op->a, 0, 3 * ncP * sizeof(double));
+	if (which == 0 || which == 3)
+		op->a[idx] = which == 3 ? J : 1;
+	if (which == 1 || which == 3)
+		op->b[idx] = 1;
+	if (which == 2)
+		op->c[idx] = 1;
+	shcap_vsh_to_cartesian(op->vsh, op->a, op->b, op->c, x);
+	for (size_t i = 0; i < 3 * nc; i++)
+		x[i] = ref[i] + eps * x[i];
+	st = shcap_capsule_elastic_velocity(cap, x, u);
+	if (st)
+		return st;
+	for (size_t i = 0; i < 3 * nc; i++)
+		u[i] /= eps;
+	return shcap_vsh_from_cartesian(op->vsh, u, op->a, op->b, op->c);
+}
+
+static int measure(shcap_sphereop *op, shcap_capsule *cap, const double *ref)
+{
+	int p = op->p, J, st = 0;
+	size_t nc = shcap_sht_ncoef(p);
+	double *x = malloc(6 * nc * sizeof *x), *u = x + 3 * nc, eps = 1e-7;
+
+	if (!x)
+		return shcap_error(SHCAP_ENOMEM, "no memory for the sphere operator");
+	for (J = 1; J <= p + 1 && !st; J++) {
+		int idx = shcap_sht_index(J, 0);
+		double *B = op->blk + 4 * J;
+		if (J <= p - 1) {
+			st = respond(op, cap, ref, J, 0, eps, x, u);
+			B[0] = op->a[idx], B[2] = op->b[idx];
+			if (!st)
+				st = respond(op, cap, ref, J, 1, eps / J, x, u);
+			B[1] = op->a[idx], B[3] = op->b[idx];
+		} else {
+			st = respond(op, cap, ref, J, 3, eps / (2 * J), x, u);
+			B[0] = shcap_vsh_top_alpha(J, op->a[idx], op->b[idx]);
+		}
+		if (!st && J <= p) {
+			st = respond(op, cap, ref, J, 2, eps / J, x, u);
+			op->tor[J] = op->c[idx];
+		}
+	}
+	free(x);
+	return st;
+}
+
+static double block_max_rate(const double *B, int full)
+{
+	double tr, det, disc;
+
+	if (!full)
+		return fabs(B[0]);
+	tr = B[0] + B[3], det = B[0] * B[3] - B[1] * B[2], disc = tr * tr / 4 - det;
+	if (disc >= 0)
+		return fmax(fabs(tr / 2 + sqrt(disc)), fabs(tr / 2 - sqrt(disc)));
+	return sqrt(fabs(det)); /* complex pair: modulus */
+}
+
+shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
+                                     const struct shcap_scene *scene)
+{
+	shcap_sphereop *op;
+	struct shcap_scene free_space = *scene;
+	shcap_capsule *cap;
+	size_t ncP = shcap_sht_ncoef(p + 1), nc = shcap_sht_ncoef(p);
+	int st;
+
+	if (!is_sphere(p, ref_coef)) {
+		shcap_error(SHCAP_EINVAL, "the implicit method needs a spherical reference shape");
+		return NULL;
+	}
+	op = calloc(1, sizeof *op);
+	if (!op || !(op->blk = calloc(5 * (p + 2) + 3 * ncP + 3 * nc, sizeof(double)))) {
+		free(op);
+		shcap_error(SHCAP_ENOMEM, "no memory for the sphere operator");
+		return NULL;
+	}
+	op->p = p;
+	op->tor = op->blk + 4 * (p + 2);
+	op->a = op->tor + (p + 2), op->b = op->a + ncP, op->c = op->b + ncP;
+	op->tmp = op->c + ncP;
+	op->vsh = shcap_vsh_alloc(p);
+	free_space.wall = 0;
+	cap = op->vsh ? shcap_capsule_alloc(p, q, ref_coef, &free_space) : NULL;
+	st = cap ? measure(op, cap, ref_coef) : SHCAP_ENOMEM;
+	shcap_capsule_free(cap);
+	if (st) {
+		shcap_sphereop_free(op);
+		return NULL;
+	}
+	for (int J = 1; J <= p + 1; J++) {
+		op->max_rate = fmax(op->max_rate, block_max_rate(op->blk + 4 * J, J <= p - 1));
+		op->max_rate = fmax(op->max_rate, fabs(op->tor[J]));
+	}
+	return op;
+}
+
+void shcap_sphereop_free(shcap_sphereop *op)
+{
+	if (!op)
+		return;
+	shcap_vsh_free(op->vsh);
+	free(op->blk);
+	free(op);
+}
+
+/* v <- M v per coefficient for the 3-vectors (x_i, y_i, z_i); M row-major, T: transpose */
+static void rotate(int p, const double *M, int transpose, double *v)
+{
+	size_t nc = shcap_sht_ncoef(p);
+
+	for (size_t i = 0; i < nc; i++) {
+		double in[3] = { v[i], v[nc + i], v[2 * nc + i] };
+		for (int k = 0; k < 3; k++) {
+			double s = 0;
+			for (int l = 0; l < 3; l++)
+				s += (transpose ? M[3 * l + k] : M[3 * k + l]) * in[l];
+			v[k * nc + i] = s;
+		}
+	}
+}
+
+/* (a, b, c) <- (I - h L)^-1 (a, b, c) if solve, else L (a, b, c). */
+static void per_degree(shcap_sphereop *op, double h, int solve)
+{
+	int p = op->p;
+
+	for (int J = 1; J <= p + 1; J++) {
+		const double *B = op->blk + 4 * J;
+		double tor = J <= p ? op->tor[J] : 0;
+		for (int m = -J; m <= J; m++) {
+			int i = shcap_sht_index(J, m);
+			double a = op->a[i], b = op->b[i];
+			if (J <= p - 1 && solve) {
+				double m00 = 1 - h * B[0], m01 = -h * B[1], m10 = -h * B[2], m11 = 1 - h * B[3];
+				double det = m00 * m11 - m01 * m10;
+				op->a[i] = (m11 * a - m01 * b) / det;
+				op->b[i] = (m00 * b - m10 * a) / det;
+			} else if (J <= p - 1) {
+				op->a[i] = B[0] * a + B[1] * b;
+				op->b[i] = B[2] * a + B[3] * b;
+			} else {
+				double al = shcap_vsh_top_alpha(J, a, b);
+				al = solve ? al / (1 - h * B[0]) : B[0] * al;
+				op->a[i] = J * al, op->b[i] = al;
+			}
+			op->c[i] = solve ? op->c[i] / (1 - h * tor) : tor * op->c[i];
+		}
+	}
+	if (!solve)
+		op->a[0] = 0;
+}
+
+int shcap_sphereop_solve(shcap_sphereop *op, double h, const double *R, double *vec)
+{
+	if (R)
+		rotate(op->p, R, 1, vec);
+	shcap_vsh_from_cartesian(op->vsh, vec, op->a, op->b, op->c);
+	per_degree(op, h, 1);
+	shcap_vsh_to_cartesian(op->vsh, op->a, op->b, op->c, vec);
+	if (R)
+		rotate(op->p, R, 0, vec);
+	return 0;
+}
+
+int shcap_sphereop_apply(shcap_sphereop *op, const double *R, const double *in, double *out)
+{
+	memcpy(out, in, 3 * shcap_sht_ncoef(op->p) * sizeof *out);
+	if (R)
+		rotate(op->p, R, 1, out);
+	shcap_vsh_from_cartesian(op->vsh, out, op->a, op->b, op->c);
+	per_degree(op, 0, 0);
+	shcap_vsh_to_cartesian(op->vsh, op->a, op->b, op->c, out);
+	if (R)
+		rotate(op->p, R, 0, out);
+	return 0;
+}
+
+double shcap_sphereop_max_rate(const shcap_sphereop *op) { return op->max_rate; }
+
+int shcap_sphereop_rates(const shcap_sphereop *op, int J, double blk[4], double *tor)
+{
+	if (J < 1 || J > op->p + 1)
+		return shcap_error(SHCAP_EINVAL, "degree %d outside 1..%d", J, op->p + 1);
+	memcpy(blk, op->blk + 4 * J, 4 * sizeof *blk);
+	*tor = J <= op->p ? op->tor[J] : 0;
+	return 0;
+}
+
+int shcap_rotation_of(int p, const double *x_coef, double R[9])
+{
+	size_t nc = shcap_sht_ncoef(p);
+	int col[3] = { shcap_sht_index(1, 1), shcap_sht_index(1, -1), shcap_sht_index(1, 0) };
+	double a[9], v[9], s[3], w[3];
+	gsl_matrix_view A = gsl_matrix_view_array(a, 3, 3), V = gsl_matrix_view_array(v, 3, 3);
+	gsl_vector_view S = gsl_vector_view_array(s, 3), W = gsl_vector_view_array(w, 3);
+
+	for (int k = 0; k < 3; k++)
+		for (int l = 0; l < 3; l++)
+			a[3 * k + l] = x_coef[k * nc + col[l]];
+	if (gsl_linalg_SV_decomp(&A.matrix, &V.matrix, &S.vector, &W.vector) || !(s[2] > 0))
+		return shcap_error(SHCAP_ENUMERIC, "degenerate surface: no rotation");
+	/* R = U V^T, U now in a */
+	for (int k = 0; k < 3; k++)
+		for (int l = 0; l < 3; l++)
+			R[3 * k + l] = a[3 * k] * v[3 * l] + a[3 * k + 1] * v[3 * l + 1] +
+			               a[3 * k + 2] * v[3 * l + 2];
+	double det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
+	             R[2] * (R[3] * R[7] - R[4] * R[6]);
+	if (det < 0) /* a reflection: flip the weakest direction */
+		for (int k = 0; k < 3; k++)
+			for (int l = 0; l < 3; l++)
+				R[3 * k + l] -= 2 * a[3 * k + 2] * v[3 * l + 2];
+	return 0;
+}

@@ -1,0 +1,338 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "sht.h"
+#include "sphereop.h"
+#include "status.h"
+#include "stepper.h"
+
+static const char *method_names[] = { "rkf45", "rkck", "rk8pd", "imex2", "imex3", "imex4" };
+
+struct shcap_stepper {
+	shcap_capsule *cap;
+	int method, p;
+	size_t n;                 /* state size 3 (p+1)^2 */
+	double tol;
+	struct shcap_stepper_limits lim;
+	struct shcap_stepper_stats stats;
+	long evals0;              /* capsule evaluations before this stepper */
+	int rhs_status;           /* status of a failed right-hand side */
+	gsl_odeiv2_system sys;
+	gsl_odeiv2_step *step;
+	gsl_odeiv2_control *ctl;
+	gsl_odeiv2_evolve *evo;
+	shcap_sphereop *op;       /* imex methods only */
+	int order;                /* imex: extrapolation order */
+	double *k0, *k1, *y1, *y2, *save; /* scratch, n each */
+	double *table;            /* imex: extrapolation table, (order + 1) x n */
+	void (*progress)(void *, double, const struct shcap_stepper_stats *);
+	void *progress_ctx;
+};
+
+int shcap_method_parse(const char *name)
+{
+	for (int i = 0; i < (int)(sizeof method_names / sizeof *method_names); i++)
+		if (!strcmp(name, method_names[i]))
+			return i;
+	return -1;
+}
+
+const char *shcap_method_name(int method)
+{
+	return method >= 0 && method <= SHCAP_METHOD_IMEX4 ? method_names[method] : "unknown";
+}
+
+static int gsl_rhs(double t, const double y[], double dydt[], void *params)
+{
+	shcap_stepper *st = params;
+
+	st->rhs_status = shcap_capsule_velocity(st->cap, t, y, dydt);
+	return st->rhs_status ? GSL_EBADFUNC : GSL_SUCCESS;
+}
+
+static int alloc_gsl(shcap_stepper *st)
+{
+	const gsl_odeiv2_step_type *types[] = { gsl_odeiv2_step_rkf45, gsl_odeiv2_step_rkck,
+	                                        gsl_odeiv2_step_rk8pd };
+
+	st->sys = (gsl_odeiv2_system){ gsl_rhs, NULL, st->n, st };
+	st->step = gsl_odeiv2_step_alloc(types[st->method], st->n);
+	st->ctl = gsl_odeiv2_control_y_new(st->tol, 0);
+	st->evo = gsl_odeiv2_evolve_alloc(st->n);
+	if (!st->step || !st->ctl || !st->evo)
+		return shcap_error(SHCAP_ENOMEM, "no memory for the time stepper");
+	return 0;
+}
+
+shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
+                                   const struct shcap_stepper_limits *limits)
+{
+	shcap_stepper *st;
+	int p = shcap_capsule_degree(cap), s;
+
+	if (method < 0 || method > SHCAP_METHOD_IMEX4 || !(tol > 0) || !(tol < 1)) {
+		shcap_error(SHCAP_EINVAL, "unknown method or tolerance outside (0, 1)");
+		return NULL;
+	}
+	st = calloc(1, sizeof *st);
+	if (!st) {
+		shcap_error(SHCAP_ENOMEM, "no memory for the time stepper");
+		return NULL;
+	}
+	st->cap = cap, st->method = method, st->p = p, st->tol = tol;
+	st->n = 3 * shcap_sht_ncoef(p);
+	st->lim = limits ? *limits
+	                 : (struct shcap_stepper_limits){ 1e-2, 1e-3, 1e-9 };
+	st->evals0 = shcap_capsule_evals(cap);
+	st->stats.h_min = INFINITY;
+	st->k0 = malloc((6 + SHCAP_IMEX_MAXORDER) * st->n * sizeof(double));
+	if (!st->k0) {
+		free(st);
+		shcap_error(SHCAP_ENOMEM, "no memory for the time stepper");
+		return NULL;
+	}
+	st->k1 = st->k0 + st->n, st->y1 = st->k1 + st->n, st->y2 = st->y1 + st->n;
+	st->save = st->y2 + st->n, st->table = st->save + st->n;
+	if (method >= SHCAP_METHOD_IMEX2) {
+		st->order = 2 + method - SHCAP_METHOD_IMEX2;
+		st->op = shcap_sphereop_alloc(p, shcap_capsule_fine_degree(cap),
+		                              shcap_capsule_reference(cap), shcap_capsule_scene(cap));
+		s = st->op ? 0 : 1;
+	} else {
+		s = alloc_gsl(st);
+	}
+	if (s) {
+		shcap_stepper_free(st);
+		return NULL;
+	}
+	return st;
+}
+
+void shcap_stepper_free(shcap_stepper *st)
+{
+	if (!st)
+		return;
+	if (st->step)
+		gsl_odeiv2_step_free(st->step);
+	if (st->ctl)
+		gsl_odeiv2_control_free(st->ctl);
+	if (st->evo)
+		gsl_odeiv2_evolve_free(st->evo);
+	shcap_sphereop_free(st->op);
+	free(st->k0);
+	free(st);
+}
+
+void shcap_stepper_set_volume0(shcap_stepper *st, double volume0)
+{
+	st->stats.volume0 = volume0;
+}
+
+const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st)
+{
+	return &st->stats;
+}
+
+void shcap_stepper_set_progress(shcap_stepper *st,
+                                void (*fn)(void *, double, const struct shcap_stepper_stats *),
+                                void *ctx)
+{
+	st->progress = fn, st->progress_ctx = ctx;
+}
+
+/* After an accepted step from (t_old, save) to (t, x): the instability checks. */
+static int check_step(shcap_stepper *st, double t_old, double *t, double *x, double dt)
+{
+	struct shcap_stepper_stats *s = &st->stats;
+	const char *why = NULL;
+	double drift;
+
+	s->steps++;
+	s->h_min = fmin(s->h_min, dt);
+	for (size_t i = 0; i < st->n && !why; i++)
+		if (!isfinite(x[i]))
+			why = "non-finite position";
+	if (!why) {
+		s->volume = shcap_capsule_volume(st->cap, x);
+		s->top_energy = shcap_capsule_top_energy(st->p, x);
+		drift = fabs(s->volume / s->volume0 - 1);
+		if (!(drift <= st->lim.max_volume_drift))
+			why = "volume drift past its bound";
+		else if (!(s->top_energy <= st->lim.max_top_energy))
+			why = "energy piling up in the top degrees";
+	}
+	if (!why && dt < st->lim.min_step && *t > t_old)
+		why = "step size below its bound";
+	s->rhs_evals = shcap_capsule_evals(st->cap) - st->evals0;
+	if (why) {
+		int r = shcap_error(SHCAP_EUNSTABLE,
+		                    "unstable at t = %.6g (%s): volume drift %.3g (bound %.3g), "
+		                    "top-degree energy %.3g (bound %.3g), step %.3g",
+		                    *t, why, fabs(s->volume / s->volume0 - 1),
+		                    st->lim.max_volume_drift, s->top_energy,
+		                    st->lim.max_top_energy, dt);
+		memcpy(x, st->save, st->n * sizeof *x);
+		*t = t_old;
+		return r;
+	}
+	if (st->progress)
+		st->progress(st->progress_ctx, *t, s);
+	return 0;
+}
+
+static int advance_gsl(shcap_stepper *st, double *t, double t1, double *x, double *h,
+                       volatile sig_atomic_t *stop)
+{
+	int r = 0;
+
+	gsl_odeiv2_evolve_reset(st->evo);
+	gsl_odeiv2_step_reset(st->step);
+	while (*t < t1 && !r) {
+		double t_old = *t, h_old = *h;
+		long failed = st->evo->failed_steps;
+		int s;
+
+		memcpy(st->save, x, st->n * sizeof *x);
+		s = gsl_odeiv2_evolve_apply(st->evo, st->ctl, st->step, &st->sys, t, t1, h, x);
+		st->stats.rejected += st->evo->failed_steps - failed;
+		if (s == GSL_EBADFUNC) {
+			memcpy(x, st->save, st->n * sizeof *x);
+			*t = t_old;
+			return st->rhs_status;
+		}
+		if (s) {
+			memcpy(x, st->save, st->n * sizeof *x);
+			*t = t_old;
+			return shcap_error(SHCAP_EUNSTABLE, "step failed at t = %.6g: %s", t_old,
+			                   gsl_strerror(s));
+		}
+		r = check_step(st, t_old, t, x, *t - t_old);
+		if (*t >= t1) /* the last step was clipped to land on t1: keep the pace */
+			*h = fmax(*h, h_old);
+		if (!r && stop && *stop)
+			r = shcap_error(SHCAP_EINTR, "interrupted at t = %.6g", *t);
+	}
+	return r;
+}
+
+/* y <- x + (I - h L_R)^-1 h k : one linearly implicit Euler step. */
+static void imex_euler(shcap_stepper *st, double h, const double *R, const double *x,
+                       const double *k, double *y)
+{
+	for (size_t i = 0; i < st->n; i++)
+		y[i] = h * k[i];
+	shcap_sphereop_solve(st->op, h, R, y);
+	for (size_t i = 0; i < st->n; i++)
+		y[i] += x[i];
+}
+
+/* Level j of the extrapolation: n = j + 1 linearly implicit Euler substeps of H/n from
+ * (t, x), whose first right-hand side k0 is shared by all levels. Result in T[j]. */
+static int imex_level(shcap_stepper *st, int j, double t, double H, const double *R,
+                      const double *x, double *T)
+{
+	int n = j + 1, s;
+	double h = H / n;
+
+	imex_euler(st, h, R, x, st->k0, T);
+	for (int i = 1; i < n; i++) {
+		if ((s = shcap_capsule_velocity(st->cap, t + i * h, T, st->k1)))
+			return s;
+		memcpy(st->y1, T, st->n * sizeof *T);
+		imex_euler(st, h, R, st->y1, st->k1, T);
+	}
+	return 0;
+}
+
+/* One step of size H of the extrapolated linearly implicit Euler method of order
+ * k = st->order (harmonic sequence n_j = 1, 2, ..., k; Aitken-Neville in powers of h):
+ * T_{j,l+1} = T_{j,l} + (T_{j,l} - T_{j-1,l}) / (n_j / n_{j-l} - 1). Result T_{k,k} in
+ * st->y2, error estimate |T_{k,k} - T_{k,k-1}| in *err. */
+static int imex_step(shcap_stepper *st, double t, double H, const double *R, const double *x,
+                     double *err)
+{
+	int k = st->order, s;
+	double *row = st->table, *cur = st->table + k * st->n;
+
+	for (int j = 0; j < k; j++) {
+		if ((s = imex_level(st, j, t, H, R, x, cur)))
+			return s;
+		/* before: row[l] = T_{j-1,l}; after: row[l] = T_{j,l}, l = 0..j */
+		for (int l = 1; l <= j; l++) {
+			double r = (double)(j + 1) / (j - l + 1) - 1, *prev = row + (l - 1) * st->n;
+			for (size_t i = 0; i < st->n; i++) {
+				double c = cur[i];
+				cur[i] = c + (c - prev[i]) / r;
+				prev[i] = c;
+			}
+		}
+		memcpy(row + j * st->n, cur, st->n * sizeof *cur);
+	}
+	*err = 0;
+	for (size_t i = 0; i < st->n; i++)
+		*err = fmax(*err, fabs(row[(k - 1) * st->n + i] - row[(k - 2) * st->n + i]));
+	if (!isfinite(*err))
+		*err = INFINITY;
+	memcpy(st->y2, row + (k - 1) * st->n, st->n * sizeof *st->y2);
+	return 0;
+}
+
+static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, double *h,
+                        volatile sig_atomic_t *stop)
+{
+	int have_k0 = 0, r = 0, s;
+	double R[9];
+
+	while (*t < t1 && !r) {
+		double dt = fmin(*h, t1 - *t), err, fac;
+
+		if (!have_k0) {
+			if ((s = shcap_rotation_of(st->p, x, R)) ||
+			    (s = shcap_capsule_velocity(st->cap, *t, x, st->k0)))
+				return s;
+			have_k0 = 1;
+		}
+		if ((s = imex_step(st, *t, dt, R, x, &err)))
+			return s;
+		fac = err > 0 ? 0.9 * pow(st->tol / err, 1.0 / st->order) : 4;
+		fac = fmin(4, fmax(0.2, fac));
+		if (!(err <= st->tol)) {
+			st->stats.rejected++;
+			*h = dt * fac;
+			if (*h < st->lim.min_step)
+				return shcap_error(SHCAP_EUNSTABLE,
+				                   "unstable at t = %.6g: step %.3g below its bound %.3g",
+				                   *t, *h, st->lim.min_step);
+			continue;
+		}
+		double t_old = *t;
+		memcpy(st->save, x, st->n * sizeof *x);
+		memcpy(x, st->y2, st->n * sizeof *x);
+		*t = (dt == t1 - *t) ? t1 : *t + dt;
+		/* a step clipped to land on t1 keeps the proposal of the unclipped one */
+		*h = fmax(dt * fac, dt < *h ? *h : 0);
+		have_k0 = 0;
+		r = check_step(st, t_old, t, x, dt);
+		if (!r && stop && *stop)
+			r = shcap_error(SHCAP_EINTR, "interrupted at t = %.6g", *t);
+	}
+	return r;
+}
+
+int shcap_stepper_advance(shcap_stepper *st, double *t, double t1, double *x, double *h,
+                          volatile sig_atomic_t *stop)
+{
+	if (st->stats.volume0 == 0)
+		st->stats.volume0 = shcap_capsule_volume(st->cap, x);
+	if (!(*h > 0))
+		*h = 1e-3;
+	int r = st->method >= SHCAP_METHOD_IMEX2 ? advance_imex(st, t, t1, x, h, stop)
+	                                         : advance_gsl(st, t, t1, x, h, stop);
+	st->stats.h_last = *h;
+	st->stats.rhs_evals = shcap_capsule_evals(st->cap) - st->evals0;
+	return r;
+}

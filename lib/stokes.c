@@ -1,0 +1,737 @@
+/* Single-layer Stokes velocity at the grid nodes (DESIGN §2, §5). API: stokes.h.
+ *
+ * Free-space part, rotation method (Graham & Sloan). For the target x0 with parameter
+ * label (θ0, φ0), the rotated grid of degree q, nodes (θ'_j, φ'_k), j < q+1, k < N' =
+ * 2q+2, maps to the parameter-sphere points (Θ_jk, Φ_jk + φ0), with (Θ_jk, Φ_jk) fixed per
+ * target latitude θ0 (rotation by θ0 about the y axis, then by φ0 about the z axis), and
+ *     u(x0) = 1/(8π) Σ_jk W_j G0(x0 − x(y_jk)) · fdS(y_jk),
+ *     W_j = w_j^GL (2π/N') Σ_{n≤q} P_n(cos θ'_j) · 2 sin(θ'_j/2)
+ * (the weights of DESIGN §5 times |x̂0 − ŷ|, which F carries). Sharing, per target
+ * latitude and ring j:
+ *   - Θ is even in φ' and Φ odd: nodes k and N'−k share the Legendre sums
+ *     a_m(Θ) = Σ_n c_nm P̄_n^m(cos Θ) (cos part) and b_m (sin part) of all six fields
+ *     (fdS: degree q, x: degree p);
+ *   - the mirror latitude π − θ0 sees node k + N'/2 at (π − Θ, −Φ), where the same sums
+ *     split into even and odd n − m give a_m(−cos Θ) = E − O (a_m(cos Θ) = E + O);
+ *   - all 2p+2 targets of the latitude (φ0 = 2π l/(2p+2)) at once: with
+ *     α_m = a_m cos mΦ + b_m sin mΦ, β_m = b_m cos mΦ − a_m sin mΦ the value at target l is
+ *     Σ_m α_m cos(m φ0_l) + β_m sin(m φ0_l), a real DFT of length 2p+2 after folding m
+ *     modulo 2p+2; evaluated directly with its two symmetries (l ↔ −l, l ↔ P − l), about
+ *     P² multiply-adds for P = p+1 (2p+2 = 2·17 at p = 16 has no fast factorisation; a
+ *     batched FFTW c2r of that length measured 94 ns, the direct sum is faster here).
+ * So the Legendre sums cost O(q^2) per unique node, (p+1)/2 latitude pairs x
+ * (q+1)(q+2) unique nodes: O(p q^4) = O(p^5) in all; the Legendre functions come from
+ * their three-term recurrence on the fly (a table of them would take
+ * (p/2)(q+1)(q+2)(q+1)(q+2)/2 doubles, 45 MB at p = 16 and 310 MB at p = 24, and reading
+ * it is slower than recomputing it).
+ *
+ * Work: a unit is one latitude pair times a chunk of blocks of NB unique rotated nodes
+ * (lanes, vectorised); it accumulates lane-wise partial sums for its 2 (2p+2) targets,
+ * reduced in a fixed order at the end, so the result is the same for any thread count.
+ *
+ * Image part (wall): plain quadrature over the nodes of the degree-q grid, or of the
+ * degree-2q grid (loads and positions resampled from their coefficients) when the
+ * capsule is close to the wall: the quadrature error of a field with a singularity at
+ * distance d from the surface (here the mirror image, d = 2 h_min) on a grid with node
+ * spacing Δ ≈ π R/q decays like exp(−c d/Δ); the rule below upsamples when
+ * h_min < IMAGE_KAPPA π R / q, R the largest distance of a node from the mean position. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
+#include "green.h"
+#include "sht.h"
+#include "status.h"
+#include "stokes.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#ifndef M_SQRT2
+#define M_SQRT2 1.41421356237309504880
+#endif
+
+/* Lanes: one generic vector (GCC, Clang) vd of NB doubles as wide as the vector
+ * registers the build targets (wider ones are split through memory by the compiler),
+ * BV of them per block of rotated nodes, so that the inner loops keep their
+ * accumulators in registers. */
+#if defined(__AVX512F__)
+enum { NB = 8 };
+#elif defined(__AVX__)
+enum { NB = 4 };
+#else
+enum { NB = 2 };
+#endif
+enum { BV = 2, BL = BV * NB }; /* vd and lanes per block */
+enum { CHUNK = 32 / BL };      /* blocks per work unit: 32 rotated nodes */
+enum { NF = 6 };          /* fields on the rotated grids: fdS x, y, z; position x, y, z */
+enum { NC = 2 * NF };     /* their cos and sin Legendre sums */
+
+/* Upsample the image quadrature when h_min < IMAGE_KAPPA π R / q (see above and
+ * t-stokes.c, which measures the error of both grids against h_min). */
+#define IMAGE_KAPPA 1.5
+
+typedef double vd __attribute__((vector_size(NB * sizeof(double))));
+typedef long long vl __attribute__((vector_size(NB * sizeof(double)))); /* masks */
+
+struct scratch {              /* in vd; the innermost index is always v < BV */
+	vd *Pb;               /* (q+1)(q+2)/2: P̄_n^m of a block, (n, m) at moff[m] + n − m */
+	vd *Ta, *Tb;          /* 4 families x NF x (P+1): folded α, β */
+	vd *CS;               /* 2 x (P+1): cos and sin parts of one transform */
+	vd *V;                /* 4 x NF x nt: field values at the rotated nodes */
+	vd *acc;              /* 2 sides x nt x 3: lane partial sums */
+};
+
+struct shcap_stokes {
+	int p, q, wall;
+	int nt, P, L;         /* targets per latitude 2p+2, P = p+1, L = P/2 */
+	int npair, nblk, nchunk, nunit;
+	size_t np_p, np_q;
+	shcap_sht *sp, *sq, *s2; /* degree p, q, 2q (wall only) */
+	vd *geo;              /* npair x nblk x 6 x BV: cos Θ, sin Θ, cos Φ, sin Φ, W1, W2 */
+	double *ra, *rab;     /* recurrence coefficients a, a b of (n, m) at moff[m] + n − m */
+	double *fmm;          /* q+1: sqrt((2m+1)/(2m)) */
+	int *moff;            /* q+1: offset of order m in the packed coefficients */
+	int *fr;              /* q+1: folded index of order m */
+	double *fs;           /* q+1: sign of β after folding */
+	double *cosT, *sinT;  /* (L+1) x (P+1): cos, sin (π r l / P) */
+	/* per call */
+	double *fcoef;        /* 3 x (q+1)^2 */
+	double *x0;           /* 3 x np_p: target positions */
+	double *cf;           /* packed coefficients, moff[q]+1 x NC */
+	double *part;         /* nunit x 2 x nt x 3 */
+	double *cpad;         /* 3 x (2q+1)^2: coefficients resized to the image grid */
+	double *ximg, *gimg;  /* 3 x npoints(2q): image-grid positions and weighted loads */
+	double *uimg;         /* 3 x np_p */
+	int img_force, img_deg;
+	int nthr;
+	struct scratch *scr;
+	void *scr_mem;
+};
+
+static inline size_t lidx(int n, int m) { return (size_t)n * (n + 1) / 2 + m; }
+
+static void *xalloc(size_t n, int *fail)
+{
+	void *ptr = n ? aligned_alloc(64, (n * sizeof(double) + 63) / 64 * 64) : NULL;
+
+	if (n && !ptr)
+		*fail = 1;
+	return ptr;
+}
+
+void shcap_stokes_free(shcap_stokes *s)
+{
+	if (!s)
+		return;
+	shcap_sht_free(s->sp);
+	shcap_sht_free(s->sq);
+	shcap_sht_free(s->s2);
+	free(s->geo);
+	free(s->ra);
+	free(s->rab);
+	free(s->fmm);
+	free(s->moff);
+	free(s->fr);
+	free(s->fs);
+	free(s->cosT);
+	free(s->sinT);
+	free(s->fcoef);
+	free(s->x0);
+	free(s->cf);
+	free(s->part);
+	free(s->cpad);
+	free(s->ximg);
+	free(s->gimg);
+	free(s->uimg);
+	free(s->scr);
+	free(s->scr_mem);
+	free(s);
+}
+
+/* Rotated-grid geometry of every latitude pair, in blocks of NB lanes. */
+static void build_geometry(shcap_stokes *s)
+{
+	const int q = s->q, nrot = 2 * q + 2, nu = q + 2;
+	const double *ct0 = shcap_sht_cos_theta(s->sp), *st0 = shcap_sht_sin_theta(s->sp);
+	const double *ct = shcap_sht_cos_theta(s->sq), *st = shcap_sht_sin_theta(s->sq);
+	const double *wgl = shcap_sht_weights(s->sq);
+	const int nnode = (q + 1) * nu;
+
+	for (int ip = 0; ip < s->npair; ip++)
+		for (int node = 0; node < s->nblk * BL; node++) {
+			/* padding lanes repeat node 0 with zero weight: finite, no contribution */
+			int valid = node < nnode, nd = valid ? node : 0;
+			int j = nd / nu, u = nd % nu;
+			double cphi, sphi, W, Pn, Pm, sum;
+			double *g = (double *)(s->geo + ((size_t)ip * s->nblk + node / BL) * 6 * BV) +
+			            node % BL;
+
+			if (2 * u == nrot)
+				cphi = -1, sphi = 0;
+			else if (u == 0)
+				cphi = 1, sphi = 0;
+			else
+				cphi = cos(2 * M_PI * u / nrot), sphi = sin(2 * M_PI * u / nrot);
+			/* unit vector of rotated node (θ'_j, φ'_u) after the rotation by θ0 */
+			double yx = st[j] * cphi * ct0[ip] + ct[j] * st0[ip];
+			double yy = st[j] * sphi;
+			double yz = -st[j] * cphi * st0[ip] + ct[j] * ct0[ip];
+			double sT = hypot(yx, yy);
+
+			g[0] = yz;
+			g[1 * BL] = sT;
+			g[2 * BL] = sT > 0 ? yx / sT : 1;
+			g[3 * BL] = sT > 0 ? yy / sT : 0;
+			/* W_j: Gauss weight x Σ_n P_n(cos θ'_j) x |x̂0 − ŷ| = 2 sin(θ'/2) */
+			Pm = 1, Pn = ct[j], sum = 1 + ct[j];
+			for (int n = 1; n < q; n++) {
+				double t = ((2 * n + 1) * ct[j] * Pn - n * Pm) / (n + 1);
+				Pm = Pn, Pn = t, sum += t;
+			}
+			if (q == 0)
+				sum = 1;
+			W = wgl[j] * 2 * M_PI / nrot * sum * st[j] / sqrt(0.5 * (1 + ct[j]));
+			g[4 * BL] = valid ? W : 0;
+			g[5 * BL] = valid && u != 0 && 2 * u != nrot ? W : 0;
+		}
+}
+
+static int build_tables(shcap_stokes *s)
+{
+	const int q = s->q, P = s->P, nt = s->nt;
+	int m, n, l, r;
+
+	s->fmm[0] = 1;
+	s->moff[0] = 0;
+	for (m = 1; m <= q; m++) {
+		s->fmm[m] = sqrt((2.0 * m + 1) / (2.0 * m));
+		s->moff[m] = s->moff[m - 1] + (q - m + 2);
+	}
+	/* P̄_n^m = a x P̄_{n-1}^m − a b P̄_{n-2}^m, a = sqrt((4n²−1)/(n²−m²)),
+	 * b = sqrt(((n−1)²−m²)/(4(n−1)²−1)); b = 0 for n = m+1 */
+	for (m = 0; m <= q; m++) {
+		s->ra[s->moff[m]] = s->rab[s->moff[m]] = 0;
+		for (n = m + 1; n <= q; n++) {
+			double n2 = (double)n * n, m2 = (double)m * m, n1 = (double)(n - 1) * (n - 1);
+			double a = sqrt((4 * n2 - 1) / (n2 - m2));
+			s->ra[s->moff[m] + n - m] = a;
+			s->rab[s->moff[m] + n - m] = a * sqrt((n1 - m2) / (4 * n1 - 1));
+		}
+	}
+	for (m = 0; m <= q; m++) {
+		r = m % nt;
+		s->fr[m] = r <= P ? r : nt - r;
+		s->fs[m] = r <= P ? 1 : -1;
+	}
+	for (l = 0; l <= s->L; l++)
+		for (r = 0; r <= P; r++) {
+			int k = (r * l) % (2 * P);
+			s->cosT[l * (P + 1) + r] = cos(M_PI * k / P);
+			s->sinT[l * (P + 1) + r] = sin(M_PI * k / P);
+		}
+	return 0;
+}
+
+static int alloc_scratch(shcap_stokes *s)
+{
+	const size_t P1 = s->P + 1, nt = s->nt;
+	const size_t per = BV * ((lidx(s->q, s->q) + 1) + 2 * 4 * NF * P1 + 2 * P1 + 4 * NF * nt + 2 * nt * 3);
+	int fail = 0;
+	vd *mem;
+
+	s->scr = calloc(s->nthr, sizeof *s->scr);
+	s->scr_mem = mem = xalloc(per * NB * s->nthr, &fail);
+	if (!s->scr || fail)
+		return shcap_error(SHCAP_ENOMEM, "no memory for Stokes scratch");
+	for (int t = 0; t < s->nthr; t++) {
+		struct scratch *w = &s->scr[t];
+		vd *m = mem + per * t;
+		w->Pb = m, m += BV * (lidx(s->q, s->q) + 1);
+		w->Ta = m, m += BV * 4 * NF * P1;
+		w->Tb = m, m += BV * 4 * NF * P1;
+		w->CS = m, m += BV * 2 * P1;
+		w->V = m, m += BV * 4 * NF * nt;
+		w->acc = m;
+	}
+	return 0;
+}
+
+shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
+{
+	shcap_stokes *s;
+	int fail = 0, nthr = 1;
+
+	if (p < 1 || q < p || 2 * q > SHCAP_SHT_PMAX) {
+		shcap_error(SHCAP_EINVAL, "Stokes degrees p = %d, q = %d: need 1 <= p <= q <= %d",
+		            p, q, SHCAP_SHT_PMAX / 2);
+		return NULL;
+	}
+	s = calloc(1, sizeof *s);
+	if (!s) {
+		shcap_error(SHCAP_ENOMEM, "no memory for Stokes tables");
+		return NULL;
+	}
+#ifdef _OPENMP
+	nthr = omp_get_max_threads();
+	if (omp_get_num_procs() > nthr)
+		nthr = omp_get_num_procs();
+	if (nthr > 256)
+		nthr = 256;
+#endif
+	s->nthr = nthr;
+	s->p = p, s->q = q, s->wall = wall != 0;
+	s->nt = 2 * p + 2, s->P = p + 1, s->L = s->P / 2;
+	s->npair = p / 2 + 1;
+	s->nblk = ((q + 1) * (q + 2) + BL - 1) / BL;
+	s->nchunk = (s->nblk + CHUNK - 1) / CHUNK;
+	s->nunit = s->npair * s->nchunk;
+	if (!(s->sp = shcap_sht_alloc(p)) || !(s->sq = shcap_sht_alloc(q)) ||
+	    (s->wall && !(s->s2 = shcap_sht_alloc(2 * q)))) {
+		shcap_stokes_free(s);
+		return NULL;
+	}
+	s->np_p = shcap_sht_npoints(s->sp);
+	s->np_q = shcap_sht_npoints(s->sq);
+	s->geo = xalloc((size_t)s->npair * s->nblk * 6 * BL, &fail);
+	/* xalloc's 64-byte alignment is what vd (NB doubles) needs */
+	s->ra = xalloc(lidx(q, q) + 1, &fail);
+	s->rab = xalloc(lidx(q, q) + 1, &fail);
+	s->fmm = xalloc(q + 1, &fail);
+	s->moff = malloc((q + 1) * sizeof *s->moff);
+	s->fr = malloc((q + 1) * sizeof *s->fr);
+	s->fs = xalloc(q + 1, &fail);
+	s->cosT = xalloc((size_t)(s->L + 1) * (s->P + 1), &fail);
+	s->sinT = xalloc((size_t)(s->L + 1) * (s->P + 1), &fail);
+	s->fcoef = xalloc(3 * shcap_sht_ncoef(q), &fail);
+	s->x0 = xalloc(3 * s->np_p, &fail);
+	s->cf = xalloc((lidx(q, q) + 1) * NC, &fail);
+	s->part = xalloc((size_t)s->nunit * 2 * s->nt * 3, &fail);
+	s->uimg = xalloc(3 * s->np_p, &fail);
+	if (s->wall) {
+		size_t n2 = shcap_sht_npoints(s->s2);
+		s->cpad = xalloc(3 * shcap_sht_ncoef(2 * q), &fail);
+		s->ximg = xalloc(3 * n2, &fail);
+		s->gimg = xalloc(3 * n2, &fail);
+	}
+	if (fail || !s->moff || !s->fr) {
+		shcap_stokes_free(s);
+		shcap_error(SHCAP_ENOMEM, "no memory for Stokes tables (p = %d, q = %d)", p, q);
+		return NULL;
+	}
+	build_geometry(s);
+	build_tables(s);
+	if (alloc_scratch(s)) {
+		shcap_stokes_free(s);
+		return NULL;
+	}
+	return s;
+}
+
+/* Threads for a call: as many as OpenMP would use, at most as many as have scratch. */
+static int team_size(const shcap_stokes *s)
+{
+#ifdef _OPENMP
+	int n = omp_get_max_threads();
+	return n < s->nthr ? n : s->nthr;
+#else
+	return s->nthr;
+#endif
+}
+
+int shcap_stokes_image_degree(const shcap_stokes *s) { return s->wall ? s->img_deg : 0; }
+
+int shcap_stokes_set_image_degree(shcap_stokes *s, int degree)
+{
+	if (degree != 0 && degree != s->q && degree != 2 * s->q)
+		return shcap_error(SHCAP_EINVAL, "image degree %d: not 0, %d or %d", degree, s->q,
+		                   2 * s->q);
+	s->img_force = degree;
+	return 0;
+}
+
+/* 1/sqrt of the lanes. sqrt() does not vectorise under -fmath-errno (the default); the
+ * SSE2 instructions give the same correctly rounded results. */
+static inline void rsqrt_v(vd *r2)
+{
+#ifdef __SSE2__
+	union { vd v; __m128d h[NB / 2]; } u = { *r2 };
+	const __m128d one = _mm_set1_pd(1.0);
+	for (int i = 0; i < NB / 2; i++)
+		u.h[i] = _mm_div_pd(one, _mm_sqrt_pd(u.h[i]));
+	*r2 = u.v;
+#else
+	for (int b = 0; b < NB; b++)
+		(*r2)[b] = 1 / sqrt((*r2)[b]);
+#endif
+}
+
+/* A scalar in every lane (a macro: vd arguments and results change the ABI, -Wpsabi). */
+#define splat(a) ((vd){ 0 } + (a))
+
+/* Six Legendre sums over every other degree: out[c] = Σ_{k = k0, k0+2, ..<= k1}
+ * cf[k NC + c] Pb[k] for the BV vectors of a block; accumulators in registers. */
+static inline void sums6(const vd *restrict Pb, const double *restrict cf, int k0, int k1,
+                         vd out[6][BV])
+{
+	vd a[6][BV];
+
+	for (int c = 0; c < 6; c++)
+		for (int v = 0; v < BV; v++)
+			a[c][v] = splat(0);
+	for (int k = k0; k <= k1; k += 2) {
+		const double *restrict c = cf + (size_t)k * NC;
+#pragma GCC unroll 6
+		for (int i = 0; i < 6; i++)
+#pragma GCC unroll 4
+			for (int v = 0; v < BV; v++)
+				a[i][v] += c[i] * Pb[k * BV + v];
+	}
+	for (int c = 0; c < 6; c++)
+		for (int v = 0; v < BV; v++)
+			out[c][v] = a[c][v];
+}
+
+/* Legendre sums of all orders for the lanes of one block, folded into the transform
+ * inputs Ta, Tb (families x NF x (P+1)) of the families F0 (latitude, +Φ), F1
+ * (latitude, −Φ), F2 (mirror, −Φ), F3 (mirror, +Φ). Per order m: E, O = Σ_n c_nm
+ * P̄_n^m(cos Θ) over even and odd n − m for the NC cos/sin components (fdS up to n = q;
+ * the position up to n = p); a_m = E ± O on the latitude and its mirror; then phase
+ * (α, β) and fold modulo nt. */
+static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restrict g,
+                       int nfam)
+{
+	const int p = s->p, q = s->q, P1 = s->P + 1;
+	const size_t fam = (size_t)NF * P1 * BV;
+	vd *restrict Pb = w->Pb, *restrict Ta = w->Ta, *restrict Tb = w->Tb;
+
+	vd x[BV], cp[BV], sp[BV], cm[BV], sm[BV];
+
+	/* the table of P̄_n^m for the block: seeds P̄_m^m (sqrt(2) of the real basis for
+	 * m > 0, sht.h), then the recurrence in n for all m at once, whose chains are
+	 * independent (a chain of one m alone is latency-bound) */
+	for (int v = 0; v < BV; v++) {
+		vd pmm = splat(0.5 / sqrt(M_PI)); /* P̄_0^0 = 1/sqrt(4π) */
+		x[v] = g[v], cp[v] = g[2 * BV + v], sp[v] = g[3 * BV + v];
+		Pb[v] = pmm;
+		for (int m = 1; m <= q; m++) {
+			pmm *= s->fmm[m] * g[BV + v];
+			/* flush what would become subnormal (slow) for Θ near a pole */
+			pmm = (vd)((vl)pmm & (vl)(pmm > 1e-290));
+			Pb[s->moff[m] * BV + v] = M_SQRT2 * pmm;
+		}
+	}
+	for (int m = 0; m < q; m++)
+		for (int v = 0; v < BV; v++) {
+			const size_t i = (size_t)s->moff[m] + 1;
+			Pb[i * BV + v] = s->ra[i] * x[v] * Pb[(i - 1) * BV + v];
+		}
+	for (int k = 2; k <= q; k++)
+		for (int m = 0; m <= q - k; m++) {
+			const size_t i = (size_t)s->moff[m] + k;
+			const double a = s->ra[i], ab = s->rab[i];
+			for (int v = 0; v < BV; v++)
+				Pb[i * BV + v] = a * x[v] * Pb[(i - 1) * BV + v] - ab * Pb[(i - 2) * BV + v];
+		}
+	for (int v = 0; v < BV; v++)
+		cm[v] = splat(1), sm[v] = splat(0);
+	for (int m = 0; m <= q; m++) {
+		const double *restrict cf = s->cf + (size_t)s->moff[m] * NC;
+		const vd *restrict Pm = Pb + (size_t)s->moff[m] * BV;
+		const int nfield = m <= p ? NF : NF / 2, r = s->fr[m];
+		const double sg = s->fs[m];
+		vd E[NC][BV], O[NC][BV];
+
+		if (m > 0)
+			for (int v = 0; v < BV; v++) {
+				vd c = cm[v] * cp[v] - sm[v] * sp[v];
+				sm[v] = sm[v] * cp[v] + cm[v] * sp[v];
+				cm[v] = c;
+			}
+		sums6(Pm, cf, 0, q - m, E);
+		sums6(Pm, cf, 1, q - m, O);
+		if (m <= p) {
+			sums6(Pm, cf + 6, 0, p - m, E + 6);
+			sums6(Pm, cf + 6, 1, p - m, O + 6);
+		}
+		for (int f = 0; f < nfield; f++)
+			for (int v = 0; v < BV; v++) {
+				vd *ta = Ta + ((size_t)f * P1 + r) * BV + v, *tb = Tb + ((size_t)f * P1 + r) * BV + v;
+				vd A = E[2 * f][v] + O[2 * f][v], B = E[2 * f + 1][v] + O[2 * f + 1][v];
+				vd Ac = A * cm[v], As = A * sm[v], Bc = B * cm[v], Bs = B * sm[v];
+				ta[0] += Ac + Bs;
+				tb[0] += sg * (Bc - As);
+				ta[fam] += Ac - Bs;
+				tb[fam] += sg * (Bc + As);
+				if (nfam == 4) {
+					A = E[2 * f][v] - O[2 * f][v], B = E[2 * f + 1][v] - O[2 * f + 1][v];
+					Ac = A * cm[v], As = A * sm[v], Bc = B * cm[v], Bs = B * sm[v];
+					ta[2 * fam] += Ac - Bs;
+					tb[2 * fam] += sg * (Bc + As);
+					ta[3 * fam] += Ac + Bs;
+					tb[3 * fam] += sg * (Bc - As);
+				}
+			}
+	}
+}
+
+/* Values at all nt targets of the latitude: g_l = Σ_r Ta_r cos(π r l/P) + Tb_r sin(...),
+ * r = 0..P, from the symmetries g_{nt−l} = C_l − S_l and r-parity for l ↔ P − l. */
+static void transform(const shcap_stokes *s, vd *restrict C, const vd *restrict Ta,
+                      const vd *restrict Tb, vd *restrict V)
+{
+	const int P = s->P, P1 = P + 1, nt = s->nt;
+	vd *restrict S = C + P1 * BV;
+
+	for (int l = 0; l <= s->L; l++) {
+		const double *restrict ct = s->cosT + (size_t)l * P1, *restrict st = s->sinT + (size_t)l * P1;
+		vd ce[BV], co[BV], se[BV], so[BV];
+		for (int v = 0; v < BV; v++)
+			ce[v] = co[v] = se[v] = so[v] = splat(0);
+		for (int r = 0; r <= P; r += 2)
+			for (int v = 0; v < BV; v++) {
+				ce[v] += ct[r] * Ta[r * BV + v];
+				se[v] += st[r] * Tb[r * BV + v];
+			}
+		for (int r = 1; r <= P; r += 2)
+			for (int v = 0; v < BV; v++) {
+				co[v] += ct[r] * Ta[r * BV + v];
+				so[v] += st[r] * Tb[r * BV + v];
+			}
+		for (int v = 0; v < BV; v++) {
+			C[(P - l) * BV + v] = ce[v] - co[v];
+			S[(P - l) * BV + v] = so[v] - se[v];
+			C[l * BV + v] = ce[v] + co[v];
+			S[l * BV + v] = se[v] + so[v];
+		}
+	}
+	for (int v = 0; v < BV; v++) {
+		V[v] = C[v];
+		V[P * BV + v] = C[P * BV + v];
+	}
+	for (int l = 1; l < P; l++)
+		for (int v = 0; v < BV; v++) {
+			V[l * BV + v] = C[l * BV + v] + S[l * BV + v];
+			V[(nt - l) * BV + v] = C[l * BV + v] - S[l * BV + v];
+		}
+}
+
+/* Stokeslet sums of one block for the targets of latitude lat: V holds the two
+ * families of that side (2 x NF x nt); acc (nt x 3) += W G0(x0 − x) · fdS, with
+ * G0·f = f/r + r (r·f)/r³. W: the lane weights of the two families (2 x BV). */
+static void kernel_block(const shcap_stokes *s, vd *restrict acc, const vd *restrict V,
+                         int lat, const vd *restrict W)
+{
+	const int nt = s->nt;
+	const size_t fs = (size_t)nt * BV;
+	const double *X0 = s->x0 + (size_t)lat * nt;
+
+	for (int l = 0; l < nt; l++) {
+		const vd x0 = splat(X0[l]), y0 = splat(X0[s->np_p + l]),
+		         z0 = splat(X0[2 * s->np_p + l]);
+		for (int v = 0; v < BV; v++) {
+			vd ax = acc[(3 * l) * BV + v], ay = acc[(3 * l + 1) * BV + v],
+			   az = acc[(3 * l + 2) * BV + v];
+			for (int F = 0; F < 2; F++) {
+				const vd *vv = V + F * NF * fs + l * BV + v;
+				vd rx = x0 - vv[3 * fs], ry = y0 - vv[4 * fs], rz = z0 - vv[5 * fs];
+				vd fx = vv[0], fy = vv[fs], fz = vv[2 * fs];
+				vd ir = rx * rx + ry * ry + rz * rz;
+				rsqrt_v(&ir);
+				vd i1 = W[F * BV + v] * ir;
+				vd d = i1 * ir * ir * (rx * fx + ry * fy + rz * fz);
+				ax += i1 * fx + d * rx;
+				ay += i1 * fy + d * ry;
+				az += i1 * fz + d * rz;
+			}
+			acc[(3 * l) * BV + v] = ax, acc[(3 * l + 1) * BV + v] = ay;
+			acc[(3 * l + 2) * BV + v] = az;
+		}
+	}
+}
+
+static void run_unit(const shcap_stokes *s, struct scratch *w, int unit)
+{
+	const int ip = unit / s->nchunk, ch = unit % s->nchunk, nt = s->nt;
+	const int P1 = s->P + 1, mirror = s->p - ip, nfam = mirror != ip ? 4 : 2;
+	const int b0 = ch * CHUNK, b1 = b0 + CHUNK < s->nblk ? b0 + CHUNK : s->nblk;
+	const size_t nT = (size_t)nfam * NF * P1 * BV;
+	double *part = s->part + (size_t)unit * 2 * nt * 3;
+
+	for (int i = 0; i < 2 * nt * 3 * BV; i++)
+		w->acc[i] = splat(0);
+	for (int blk = b0; blk < b1; blk++) {
+		const vd *g = s->geo + ((size_t)ip * s->nblk + blk) * 6 * BV;
+
+		for (size_t i = 0; i < nT; i++)
+			w->Ta[i] = w->Tb[i] = splat(0);
+		block_sums(s, w, g, nfam);
+		for (int i = 0; i < nfam * NF; i++)
+			transform(s, w->CS, w->Ta + (size_t)i * P1 * BV, w->Tb + (size_t)i * P1 * BV,
+			          w->V + (size_t)i * nt * BV);
+		kernel_block(s, w->acc, w->V, ip, g + 4 * BV);
+		if (nfam == 4)
+			kernel_block(s, w->acc + 3 * nt * BV, w->V + 2 * NF * nt * BV, mirror, g + 4 * BV);
+	}
+	/* lane sums in a fixed order */
+	for (int i = 0; i < 2 * nt * 3; i++) {
+		double sum = 0;
+		for (int v = 0; v < BV; v++)
+			for (int b = 0; b < NB; b++)
+				sum += w->acc[i * BV + v][b];
+		part[i] = sum;
+	}
+}
+
+/* Pack the coefficients by order for the Legendre sums: for each m and n >= m, the
+ * cos and sin coefficients of fdS x, y, z, then of the position x, y, z (0 for n > p). */
+static void pack_coefficients(shcap_stokes *s, const double *x_coef)
+{
+	const int p = s->p, q = s->q;
+	const size_t ncp = shcap_sht_ncoef(p), ncq = shcap_sht_ncoef(q);
+
+	for (int m = 0; m <= q; m++)
+		for (int n = m; n <= q; n++) {
+			double *c = s->cf + ((size_t)s->moff[m] + n - m) * NC;
+			int ic = n * n + n + m, is = n * n + n - m;
+			for (int d = 0; d < 3; d++) {
+				c[2 * d] = s->fcoef[d * ncq + ic];
+				c[2 * d + 1] = m ? s->fcoef[d * ncq + is] : 0;
+				c[6 + 2 * d] = n <= p ? x_coef[d * ncp + ic] : 0;
+				c[6 + 2 * d + 1] = n <= p && m ? x_coef[d * ncp + is] : 0;
+			}
+		}
+}
+
+/* Image part on the degree-deg grid (deg = q or 2q): positions and area-weighted loads
+ * at its nodes, then a plain sum per target. */
+static void image_part(shcap_stokes *s, int deg, const double *fdS)
+{
+	shcap_sht *sh = deg == s->q ? s->sq : s->s2;
+	const size_t nn = shcap_sht_npoints(sh), np = s->np_p;
+	const int nlon = shcap_sht_nlon(sh), nlat = shcap_sht_nlat(sh);
+	double *X = s->ximg, *G = s->gimg;
+
+	if (deg != s->q) {
+		for (int d = 0; d < 3; d++) {
+			shcap_sht_resize(s->q, s->fcoef + d * shcap_sht_ncoef(s->q), deg, s->cpad);
+			shcap_sht_synthesise(sh, s->cpad, G + d * nn);
+		}
+	} else {
+		memcpy(G, fdS, 3 * nn * sizeof *G);
+	}
+	/* X (degree-q positions) is already there for deg == q */
+	for (int j = 0; j < nlat; j++) {
+		double aw = shcap_sht_area_weight(sh, j);
+		for (int k = 0; k < nlon; k++)
+			for (int d = 0; d < 3; d++)
+				G[d * nn + j * nlon + k] *= aw;
+	}
+#pragma omp parallel for schedule(static) num_threads(team_size(s))
+	for (size_t t = 0; t < np; t++) {
+		const double x0[3] = { s->x0[t], s->x0[np + t], s->x0[2 * np + t] };
+		double u0 = 0, u1 = 0, u2 = 0, S[9];
+		for (size_t i = 0; i < nn; i++) {
+			const double y[3] = { X[i], X[nn + i], X[2 * nn + i] };
+			const double f0 = G[i], f1 = G[nn + i], f2 = G[2 * nn + i];
+			shcap_green_blake_image(x0, y, S);
+			u0 += S[0] * f0 + S[1] * f1 + S[2] * f2;
+			u1 += S[3] * f0 + S[4] * f1 + S[5] * f2;
+			u2 += S[6] * f0 + S[7] * f1 + S[8] * f2;
+		}
+		s->uimg[t] = u0;
+		s->uimg[np + t] = u1;
+		s->uimg[2 * np + t] = u2;
+	}
+}
+
+/* Positions on the degree-q grid, lowest height and size; the image degree by the rule. */
+static int image_setup(shcap_stokes *s, const double *x_coef, int *deg)
+{
+	const int q = s->q;
+	const size_t nn = s->np_q, ncp = shcap_sht_ncoef(s->p);
+	double hmin = INFINITY, R = 0, c[3];
+
+	for (int d = 0; d < 3; d++) {
+		shcap_sht_resize(s->p, x_coef + d * ncp, q, s->cpad);
+		shcap_sht_synthesise(s->sq, s->cpad, s->ximg + d * nn);
+		c[d] = x_coef[d * ncp] * 0.5 / sqrt(M_PI); /* mean over the parameter sphere */
+	}
+	for (size_t i = 0; i < nn; i++) {
+		double dx = s->ximg[i] - c[0], dy = s->ximg[nn + i] - c[1],
+		       dz = s->ximg[2 * nn + i] - c[2];
+		hmin = fmin(hmin, s->ximg[nn + i]);
+		R = fmax(R, sqrt(dx * dx + dy * dy + dz * dz));
+	}
+	if (!(hmin > 0))
+		return shcap_error(SHCAP_EINVAL, "surface not above the wall (lowest node at y = %g)",
+		                   hmin);
+	*deg = s->img_force ? s->img_force : hmin < IMAGE_KAPPA * M_PI * R / q ? 2 * q : q;
+	if (*deg != q) {
+		size_t n2 = shcap_sht_npoints(s->s2);
+		for (int d = 0; d < 3; d++) {
+			shcap_sht_resize(s->p, x_coef + d * ncp, 2 * q, s->cpad);
+			shcap_sht_synthesise(s->s2, s->cpad, s->ximg + d * n2);
+		}
+	}
+	return 0;
+}
+
+int shcap_stokes_velocity(shcap_stokes *s, const double *x_coef, const double *fdS,
+                          double *u)
+{
+	const int nt = s->nt, p = s->p;
+	const size_t np = s->np_p, ncp = shcap_sht_ncoef(p), ncq = shcap_sht_ncoef(s->q);
+	int deg = 0, st;
+
+	for (int d = 0; d < 3; d++) {
+		shcap_sht_analyse(s->sq, fdS + d * s->np_q, s->fcoef + d * ncq);
+		shcap_sht_synthesise(s->sp, x_coef + d * ncp, s->x0 + d * np);
+	}
+	if (s->wall && (st = image_setup(s, x_coef, &deg)))
+		return st;
+	pack_coefficients(s, x_coef);
+
+#pragma omp parallel num_threads(team_size(s))
+	{
+		int tid = 0;
+#ifdef _OPENMP
+		tid = omp_get_thread_num();
+#endif
+		struct scratch *w = &s->scr[tid];
+#pragma omp for schedule(dynamic, 1)
+		for (int unit = 0; unit < s->nunit; unit++)
+			run_unit(s, w, unit);
+	}
+
+	for (int ip = 0; ip < s->npair; ip++)
+		for (int sd = 0; sd < (p - ip != ip ? 2 : 1); sd++) {
+			int lat = sd ? p - ip : ip;
+			for (int l = 0; l < nt; l++)
+				for (int d = 0; d < 3; d++) {
+					double sum = 0;
+					for (int ch = 0; ch < s->nchunk; ch++)
+						sum += s->part[(((size_t)(ip * s->nchunk + ch) * 2 + sd) * nt + l) * 3 + d];
+					u[d * np + lat * nt + l] = sum / (8 * M_PI);
+				}
+		}
+
+	s->img_deg = deg;
+	if (s->wall) {
+		image_part(s, deg, fdS);
+		for (size_t i = 0; i < 3 * np; i++)
+			u[i] += s->uimg[i] / (8 * M_PI);
+	}
+	for (size_t i = 0; i < 3 * np; i++)
+		if (!isfinite(u[i]))
+			return shcap_error(SHCAP_ENUMERIC, "non-finite velocity at node %zu",
+			                   i % np);
+	return 0;
+}

@@ -1,0 +1,467 @@
+/* Moments of analytic shapes (DESIGN §7): spheres and rotated, translated ellipsoids,
+ * whose positions are degree-1 fields and so exact in the basis. Volume, centre of mass,
+ * velocity and the linear-load dipole are exact at q = 2p (band-limited integrands); the
+ * area converges spectrally and is checked at a converged q against the exact
+ * elliptic-integral formula; D̂ checks the refined extremum of |x − x_c| off the grid and
+ * at a pole. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_sf_ellint.h>
+
+#include "h5io.h"
+#include "mesh.h"
+#include "moments.h"
+#include "sht.h"
+#include "status.h"
+#include "tap.h"
+
+/* A shape x = c + R diag(a) ŷ (R a rotation), velocity u = U0 + Ω × x + E x. */
+struct shape { double a[3], R[3][3], c[3]; };
+
+static void rotation(double R[3][3], double alpha, double beta, double gamma_)
+{
+	/* R = Rz(alpha) Ry(beta) Rz(gamma) */
+	double ca = cos(alpha), sa = sin(alpha), cb = cos(beta), sb = sin(beta);
+	double cg = cos(gamma_), sg = sin(gamma_);
+	double Rz1[3][3] = { { ca, -sa, 0 }, { sa, ca, 0 }, { 0, 0, 1 } };
+	double Ry[3][3] = { { cb, 0, sb }, { 0, 1, 0 }, { -sb, 0, cb } };
+	double Rz2[3][3] = { { cg, -sg, 0 }, { sg, cg, 0 }, { 0, 0, 1 } }, T[3][3];
+
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			T[i][j] = 0;
+			for (int k = 0; k < 3; k++)
+				T[i][j] += Ry[i][k] * Rz2[k][j];
+		}
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			R[i][j] = 0;
+			for (int k = 0; k < 3; k++)
+				R[i][j] += Rz1[i][k] * T[k][j];
+		}
+}
+
+static void shape_at(const struct shape *s, const double y[3], double x[3])
+{
+	for (int i = 0; i < 3; i++) {
+		x[i] = s->c[i];
+		for (int j = 0; j < 3; j++)
+			x[i] += s->R[i][j] * s->a[j] * y[j];
+	}
+}
+
+/* Coefficients (3 x (p+1)^2) of a vector field given pointwise on the unit sphere,
+ * by analysis of its values on the degree-p grid (exact for band-limited fields). */
+typedef void field_fn(const void *ctx, const double y[3], double v[3]);
+
+static void analyse_field(int p, field_fn *fn, const void *ctx, double *coef)
+{
+	shcap_sht *sht = shcap_sht_alloc(p);
+	size_t np = shcap_sht_npoints(sht), nc = shcap_sht_ncoef(p);
+	int nlat = shcap_sht_nlat(sht), nlon = shcap_sht_nlon(sht);
+	const double *ct = shcap_sht_cos_theta(sht), *st = shcap_sht_sin_theta(sht);
+	double *g = malloc(3 * np * sizeof *g);
+
+	for (int j = 0; j < nlat; j++)
+		for (int k = 0; k < nlon; k++) {
+			double ph = shcap_sht_phi(sht, k), y[3] = { st[j] * cos(ph), st[j] * sin(ph), ct[j] };
+			double v[3];
+			fn(ctx, y, v);
+			for (int c = 0; c < 3; c++)
+				g[c * np + (size_t)j * nlon + k] = v[c];
+		}
+	for (int c = 0; c < 3; c++)
+		shcap_sht_analyse(sht, g + c * np, coef + c * nc);
+	free(g);
+	shcap_sht_free(sht);
+}
+
+static void shape_fn(const void *ctx, const double y[3], double v[3])
+{
+	shape_at(ctx, y, v);
+}
+
+struct flow { const struct shape *s; double U0[3], Om[3], E[3][3]; };
+
+static void flow_at(const struct flow *fl, const double x[3], double u[3])
+{
+	u[0] = fl->U0[0] + fl->Om[1] * x[2] - fl->Om[2] * x[1];
+	u[1] = fl->U0[1] + fl->Om[2] * x[0] - fl->Om[0] * x[2];
+	u[2] = fl->U0[2] + fl->Om[0] * x[1] - fl->Om[1] * x[0];
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			u[i] += fl->E[i][j] * x[j];
+}
+
+static void flow_fn(const void *ctx, const double y[3], double u[3])
+{
+	const struct flow *fl = ctx;
+	double x[3];
+
+	shape_at(fl->s, y, x);
+	flow_at(fl, x, u);
+}
+
+/* Exact area of an ellipsoid (semi-axes in any order), Legendre's formula. */
+static double ellipsoid_area(const double s[3])
+{
+	double a = fmax(s[0], fmax(s[1], s[2])), c = fmin(s[0], fmin(s[1], s[2]));
+	double b = s[0] + s[1] + s[2] - a - c, phi = acos(c / a);
+	double k = sqrt(a * a * (b * b - c * c) / (b * b * (a * a - c * c)));
+	double sp = sin(phi), cp = cos(phi);
+
+	return 2 * M_PI * c * c + 2 * M_PI * a * b / sp *
+	       (gsl_sf_ellint_E(phi, k, GSL_PREC_DOUBLE) * sp * sp +
+	        gsl_sf_ellint_F(phi, k, GSL_PREC_DOUBLE) * cp * cp);
+}
+
+static double *coef_of(int p, const struct shape *s)
+{
+	double *c = malloc(3 * shcap_sht_ncoef(p) * sizeof *c);
+	analyse_field(p, shape_fn, s, c);
+	return c;
+}
+
+static int eval(int p, int q, const double *x, const double *u, const double *f, double ca,
+                double t, double gamma, struct shcap_moments *m)
+{
+	shcap_moments_workspace *w = shcap_moments_alloc(p, q);
+	int st = w ? shcap_moments_eval(w, t, gamma, ca, x, u, f, m) : -1;
+
+	if (st)
+		printf("# moments: %s\n", shcap_errmsg());
+	shcap_moments_free(w);
+	return st;
+}
+
+static void check_sphere(void)
+{
+	const int p = 8, q = 16;
+	const double r = 0.7, H = 2.5;
+	struct shape s = { { r, r, r }, { { 0 } }, { 0, H, 0 } };
+	struct shcap_moments m;
+	double *x;
+
+	rotation(s.R, 0, 0, 0);
+	x = coef_of(p, &s);
+	ok(eval(p, q, x, NULL, NULL, 0, 0.5, 0.25, &m) == 0, "sphere: eval succeeds");
+	ok_rel(m.volume, 4 * M_PI * r * r * r / 3, 1e-13, "sphere r=0.7: V = 4πr³/3");
+	ok_rel(m.area, 4 * M_PI * r * r, 1e-13, "sphere r=0.7: area = 4πr²");
+	ok_abs(m.centroid[0], 0, 1e-13, "sphere at (0,H,0): x_c = 0");
+	ok_rel(m.centroid[1], H, 1e-13, "sphere at (0,H,0): y_c = H");
+	ok_abs(m.centroid[2], 0, 1e-13, "sphere at (0,H,0): z_c = 0");
+	ok_rel(m.surface_centroid[1], H, 1e-13, "sphere: surface centroid y = H");
+	ok_abs(m.d_hat, 0, 1e-13, "sphere: D̂ = 0");
+	ok_abs(m.d_taylor, 0, 1e-10, "sphere: Taylor D = 0");
+	ok_rel(m.l_max, r, 1e-13, "sphere: L'max = r");
+	ok(isnan(m.velocity[0]) && isnan(m.stresslet[1][1]) && isnan(m.dN),
+	   "sphere: velocity, stresslet, dN are NaN without u and f");
+	ok(m.t == 0.5 && m.gamma == 0.25, "sphere: t and gamma passed through");
+	free(x);
+}
+
+static void check_translated_sphere(void)
+{
+	const int p = 6, q = 12;
+	struct shape s = { { 1, 1, 1 }, { { 0 } }, { 1.3, -40.4, 22.2 } };
+	struct shcap_moments m;
+	double *x;
+
+	rotation(s.R, 0.3, 1.1, -0.7);
+	x = coef_of(p, &s);
+	eval(p, q, x, NULL, NULL, 0, 0, 1, &m);
+	for (int i = 0; i < 3; i++) {
+		ok_abs(m.centroid[i], s.c[i], 1e-12, "sphere translated to (1.3,-40.4,22.2): x_c[%d]", i);
+		ok_abs(m.surface_centroid[i], s.c[i], 1e-12,
+		       "translated sphere: surface centroid[%d]", i);
+	}
+	ok_rel(m.volume, 4 * M_PI / 3, 1e-12, "translated sphere: volume unchanged");
+	free(x);
+}
+
+static void check_ellipsoid_shear_plane(void)
+{
+	/* tilted by alpha in the shear plane: Taylor D and inclination exact */
+	const int p = 4;
+	const double A = 1.3, B = 1.0, C = 0.8, alpha = 0.4;
+	struct shape s = { { A, B, C }, { { 0 } }, { 0.2, 3, -0.1 } };
+	struct shcap_moments m;
+	double *x;
+
+	rotation(s.R, alpha, 0, 0);
+	x = coef_of(p, &s);
+	eval(p, 2 * p, x, NULL, NULL, 0, 0, 1, &m);
+	ok_rel(m.volume, 4 * M_PI * A * B * C / 3, 1e-13, "ellipsoid 1.3,1,0.8: V = 4πABC/3");
+	for (int i = 0; i < 3; i++)
+		ok_abs(m.centroid[i], s.c[i], 1e-13, "ellipsoid: x_c[%d] = centre", i);
+	ok_rel(m.d_hat, (A - C) / (A + C), 1e-10, "ellipsoid: D̂ = (A-C)/(A+C)");
+	ok_rel(m.l_max, A, 1e-12, "ellipsoid: L'max = A (off the grid)");
+	ok_rel(m.l_min, C, 1e-12, "ellipsoid: L'min = C (at a pole)");
+	ok_rel(m.d_taylor, (A - B) / (A + B), 1e-12, "ellipsoid tilted in x-y: D = (A-B)/(A+B)");
+	ok_rel(m.taylor_l, A, 1e-12, "ellipsoid: equivalent-ellipse L = A");
+	ok_rel(m.taylor_b, B, 1e-12, "ellipsoid: equivalent-ellipse B = B");
+	ok_rel(m.inclination, alpha, 1e-12, "ellipsoid: inclination = tilt 0.4");
+	free(x);
+	/* area converges spectrally in q: the exact value from elliptic integrals */
+	x = coef_of(p, &s);
+	eval(p, 24, x, NULL, NULL, 0, 0, 1, &m);
+	printf("# area at q=24: rel error %.3g\n", fabs(m.area / ellipsoid_area(s.a) - 1));
+	eval(p, 32, x, NULL, NULL, 0, 0, 1, &m);
+	ok_rel(m.area, ellipsoid_area(s.a), 1e-13, "ellipsoid: area (q=32) = Legendre's formula");
+	for (int i = 0; i < 3; i++)
+		ok_abs(m.surface_centroid[i], s.c[i], 1e-12, "ellipsoid: surface centroid[%d]", i);
+	free(x);
+}
+
+static void check_ellipsoid_general(void)
+{
+	/* generic orientation: both extrema off the grid and off the poles; and the
+	 * principal axes along the coordinate axes with the longest one at a pole */
+	const int p = 6;
+	struct shape s = { { 0.9, 1.45, 0.7 }, { { 0 } }, { -0.3, 1.7, 0.5 } };
+	struct shape t = { { 0.9, 0.8, 1.4 }, { { 0 } }, { 0, 2, 0 } };
+	struct shcap_moments m;
+	double *x;
+
+	rotation(s.R, 0.7, 1.2, 2.1);
+	x = coef_of(p, &s);
+	eval(p, 2 * p, x, NULL, NULL, 0, 0, 1, &m);
+	ok_rel(m.d_hat, (1.45 - 0.7) / (1.45 + 0.7), 1e-10, "rotated ellipsoid: D̂ = (A-C)/(A+C)");
+	ok_rel(m.volume, 4 * M_PI * 0.9 * 1.45 * 0.7 / 3, 1e-13, "rotated ellipsoid: V");
+	ok_rel(m.area, ellipsoid_area(s.a), 1e-8, "rotated ellipsoid: area at q=12 within 1e-8 (spectral)");
+	free(x);
+	rotation(t.R, 0, 0, 0);
+	x = coef_of(p, &t);
+	eval(p, 2 * p, x, NULL, NULL, 0, 0, 1, &m);
+	ok_rel(m.l_max, 1.4, 1e-12, "ellipsoid with long axis on z: L'max found at the pole");
+	ok_rel(m.d_hat, (1.4 - 0.8) / (1.4 + 0.8), 1e-10, "ellipsoid long axis z: D̂");
+	ok_rel(m.d_taylor, (0.9 - 0.8) / (0.9 + 0.8), 1e-12, "ellipsoid long axis z: D in x-y");
+	free(x);
+}
+
+/* A genuinely degree-p shape: D̂ from the refined extremum bounds a dense scan from
+ * above and exceeds it by no more than the scan's resolution. */
+static void check_bumpy(void)
+{
+	const int p = 8;
+	size_t nc = shcap_sht_ncoef(p);
+	struct shape s = { { 1.1, 1, 0.9 }, { { 0 } }, { 0, 2, 0 } };
+	struct shcap_moments m;
+	double *x, smax = 0, smin = INFINITY;
+
+	rotation(s.R, 0.3, 0.2, 0.1);
+	x = coef_of(p, &s);
+	srand(7);
+	for (int c = 0; c < 3; c++)
+		for (int n = 2; n <= p; n++)
+			for (int k = -n; k <= n; k++)
+				x[c * nc + shcap_sht_index(n, k)] += 0.04 * (2.0 * rand() / RAND_MAX - 1) / n;
+	eval(p, 2 * p, x, NULL, NULL, 0, 0, 1, &m);
+	for (int i = 0; i < 400; i++)
+		for (int k = 0; k < 800; k++) {
+			double th = M_PI * (i + 0.5) / 400, ph = 2 * M_PI * k / 800, d = 0;
+			for (int c = 0; c < 3; c++) {
+				double v = shcap_sht_eval(p, x + c * nc, th, ph) - m.centroid[c];
+				d += v * v;
+			}
+			smax = fmax(smax, sqrt(d));
+			smin = fmin(smin, sqrt(d));
+		}
+	ok(m.l_max >= smax - 1e-14 && m.l_max - smax < 1e-4,
+	   "random degree-8 shape: L'max %.15f >= dense-scan max %.15f, within 1e-4", m.l_max, smax);
+	ok(m.l_min <= smin + 1e-14 && smin - m.l_min < 1e-4,
+	   "random degree-8 shape: L'min %.15f <= dense-scan min %.15f, within 1e-4", m.l_min, smin);
+	/* exact quadrature: q = 2p and q = 4p agree for V and x_c */
+	{
+		struct shcap_moments m4;
+		eval(p, 4 * p, x, NULL, NULL, 0, 0, 1, &m4);
+		ok_rel(m.volume, m4.volume, 1e-13, "random shape: V exact at q=2p (agrees with q=4p)");
+		ok_rel(m.centroid[1], m4.centroid[1], 1e-13, "random shape: y_c exact at q=2p");
+		ok_rel(m.d_hat, m4.d_hat, 1e-12, "random shape: D̂ independent of q");
+	}
+	free(x);
+}
+
+static void check_velocity(void)
+{
+	const int p = 4, q = 8;
+	struct shape s = { { 1.2, 0.9, 0.8 }, { { 0 } }, { 0.5, 2.0, -0.3 } };
+	struct flow trans = { &s, { 0.3, -0.2, 0.7 }, { 0 }, { { 0 } } };
+	struct flow lin = { &s, { 0.3, -0.2, 0.7 }, { 0.1, -0.4, 0.25 },
+	                    { { 0.2, 0.1, -0.3 }, { 0.1, -0.5, 0.05 }, { -0.3, 0.05, 0.3 } } };
+	size_t nc = shcap_sht_ncoef(p);
+	double *x, *u = malloc(3 * nc * sizeof *u), want[3];
+	struct shcap_moments m;
+
+	rotation(s.R, 0.2, 0.5, 0.9);
+	x = coef_of(p, &s);
+	analyse_field(p, flow_fn, &trans, u);
+	eval(p, q, x, u, NULL, 0, 0, 0.6, &m);
+	for (int i = 0; i < 3; i++)
+		ok_abs(m.velocity[i], trans.U0[i], 1e-13, "rigid translation: U[%d] = U0", i);
+	ok_abs(m.u_lat, trans.U0[1], 1e-13, "rigid translation: u_lat = U0_y");
+	ok_abs(m.u_slip, 0.6 * 2.0 - 0.3, 1e-13, "u_slip = gamma y_c - U_x");
+	/* U0 + Ω × x + E x (E traceless) moves the centre of mass at U0 + Ω × x_c + E x_c */
+	analyse_field(p, flow_fn, &lin, u);
+	eval(p, q, x, u, NULL, 0, 0, 1, &m);
+	flow_at(&lin, s.c, want);
+	for (int i = 0; i < 3; i++)
+		ok_abs(m.velocity[i], want[i], 1e-13, "linear flow: U[%d] = u(x_c)", i);
+	free(x), free(u);
+}
+
+/* Loads on the sphere of radius r about c, on the degree-q grid. */
+static void check_stresslet(void)
+{
+	const int p = 6, q = 12;
+	const double r = 1.1, tau = 0.37, ca = 0.2;
+	const double L[3][3] = { { 0.3, -0.2, 0.1 }, { 0.5, -0.1, 0.4 }, { -0.25, 0.15, 0.6 } };
+	struct shape s = { { r, r, r }, { { 0 } }, { 0.1, 1.8, 0.2 } };
+	shcap_sht *sht = shcap_sht_alloc(q);
+	size_t np = shcap_sht_npoints(sht);
+	int nlat = shcap_sht_nlat(sht), nlon = shcap_sht_nlon(sht);
+	const double *ct = shcap_sht_cos_theta(sht), *st = shcap_sht_sin_theta(sht);
+	double *x, *fiso = malloc(6 * np * sizeof *fiso), *flin = fiso + 3 * np, maxs = 0;
+	double c43 = 4 * M_PI * r * r * r * r / 3, V = 4 * M_PI * r * r * r / 3, S[3][3], tr;
+	struct shcap_moments m;
+
+	rotation(s.R, 0, 0, 0);
+	x = coef_of(p, &s);
+	for (int j = 0; j < nlat; j++)
+		for (int k = 0; k < nlon; k++) {
+			double ph = shcap_sht_phi(sht, k), n[3] = { st[j] * cos(ph), st[j] * sin(ph), ct[j] };
+			size_t i = (size_t)j * nlon + k;
+			for (int a = 0; a < 3; a++) {
+				fiso[a * np + i] = -2 * tau * n[a] / r; /* Laplace: tension τ pulls inward */
+				flin[a * np + i] = 0;
+				for (int b = 0; b < 3; b++)
+					flin[a * np + i] += L[a][b] * r * n[b];
+			}
+		}
+	ok(eval(p, q, x, NULL, fiso, -1, 0, 1, &m) == SHCAP_EINVAL,
+	   "load with Ca = -1 is refused (EINVAL)");
+	eval(p, q, x, NULL, fiso, ca, 0, 1, &m);
+	ok_rel(m.dipole[1][1], 8 * M_PI * r * r * tau / 3, 1e-13,
+	       "isotropic tension: M_yy = 8πr²τ/3");
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++)
+			maxs = fmax(maxs, fabs(m.stresslet[a][b]) + (a != b ? fabs(m.dipole[a][b]) : 0));
+	ok_abs(maxs, 0, 1e-13, "isotropic tension: traceless stresslet S = 0, M isotropic");
+	ok_abs(m.dN, 0, 1e-12, "isotropic tension: dN = 0");
+	/* f = L (x − c): M = −(4π r⁴/3) L, index order f_i (x_j − x_c,j) */
+	eval(p, q, x, NULL, flin, ca, 0, 1, &m);
+	maxs = 0;
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++)
+			maxs = fmax(maxs, fabs(m.dipole[a][b] + c43 * L[a][b]));
+	ok_abs(maxs, 0, 1e-13, "linear load f = L r: M_ij = -(4πr⁴/3) L_ij");
+	tr = -c43 * (L[0][0] + L[1][1] + L[2][2]) / 3;
+	maxs = 0;
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++) {
+			S[a][b] = -c43 * 0.5 * (L[a][b] + L[b][a]) - (a == b ? tr : 0);
+			maxs = fmax(maxs, fabs(m.stresslet[a][b] - S[a][b]));
+		}
+	ok_abs(maxs, 0, 1e-13, "linear load: S = sym(M) - tr(M)/3 I");
+	ok_rel(m.dN, -c43 * (L[0][0] - 2 * L[1][1] + L[2][2]) / (ca * V), 1e-13,
+	       "linear load: dN = (M_xx - 2 M_yy + M_zz)/(Ca V)");
+	free(x), free(fiso);
+	shcap_sht_free(sht);
+}
+
+static void check_errors(void)
+{
+	shcap_moments_workspace *w = shcap_moments_alloc(8, 4);
+
+	ok(w == NULL && strstr(shcap_errmsg(), "q = 4"), "q < p refused: %s", shcap_errmsg());
+	shcap_moments_free(NULL);
+	ok(1, "shcap_moments_free(NULL) is safe");
+	{
+		const int p = 3;
+		struct shape s = { { 1, 1, -1 }, { { 0 } }, { 0, 0, 0 } }; /* inside out */
+		struct shcap_moments m;
+		double *x;
+		rotation(s.R, 0, 0, 0);
+		x = coef_of(p, &s);
+		ok(eval(p, 2 * p, x, NULL, NULL, 0, 0, 1, &m) == SHCAP_ENUMERIC,
+		   "inverted surface (V < 0) gives ENUMERIC");
+		free(x);
+	}
+}
+
+/* Helper for tests/t0400-moments.sh, not a test: "t-moments --write-run MESH OUT" writes
+ * OUT, a run of the mesh's initial shape translating rigidly at U0 = (0.1, 0.02, -0.03)
+ * (x = x0 + U0 t, u = U0 at t = 0, 0.5, ..., 2) in steady shear, Ca 0.15, with /mesh
+ * copied, as shcap-step would lay it out (shcap(5)). */
+static int write_run(const char *meshfile, const char *out)
+{
+	const double U0[3] = { 0.1, 0.02, -0.03 }, y00 = sqrt(4 * M_PI); /* Y_00 = 1/√(4π) */
+	shcap_h5 *in = NULL, *f = NULL;
+	shcap_mesh *m = NULL;
+	double *x = NULL, *u;
+	size_t nc, row[2];
+	int st;
+
+	if ((st = shcap_h5_open(meshfile, &in)) || (st = shcap_mesh_read(in, &m)) ||
+	    (st = shcap_h5_create(out, &f)) || (st = shcap_h5_copy(in, "/mesh", f)))
+		goto done;
+	nc = m->ncoef;
+	row[0] = 3, row[1] = nc;
+	x = calloc(6 * nc, sizeof *x);
+	u = x + 3 * nc;
+	if (!x) {
+		st = SHCAP_ENOMEM;
+		goto done;
+	}
+	if ((st = shcap_h5_mkgroup(f, "/scene")) ||
+	    (st = shcap_h5_set_double(f, "/scene", "ca", 0.15, "1")) ||
+	    (st = shcap_h5_set_double(f, "/scene", "omega", 0, "1")) ||
+	    (st = shcap_h5_set_int(f, "/scene", "wall", 1, NULL)) ||
+	    (st = shcap_h5_set_string(f, "/scene", "law", "neo-hookean")) ||
+	    (st = shcap_h5_set_double(f, "/scene", "skalak_c", 0, "1")) ||
+	    (st = shcap_h5_set_double(f, "/scene", "height", m->height, "a")) ||
+	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
+	    (st = shcap_h5_series_create(f, "/state/x", 2, row, "a")) ||
+	    (st = shcap_h5_series_create(f, "/state/u", 2, row, "a*gamma_max")))
+		goto done;
+	for (int c = 0; c < 3; c++)
+		u[c * nc] = U0[c] * y00;
+	for (int k = 0; k <= 4 && !st; k++) {
+		double t = 0.5 * k;
+		memcpy(x, m->x0, 3 * nc * sizeof *x);
+		for (int c = 0; c < 3; c++)
+			x[c * nc] += U0[c] * t * y00;
+		if (!(st = shcap_h5_series_append(f, "/state/t", &t, 1)) &&
+		    !(st = shcap_h5_series_append(f, "/state/x", x, 3 * nc)))
+			st = shcap_h5_series_append(f, "/state/u", u, 3 * nc);
+	}
+	if (!st && !(st = shcap_h5_set_int(f, "/state", "complete", 1, NULL)))
+		st = shcap_h5_commit(f);
+	f = NULL;
+done:
+	if (st)
+		fprintf(stderr, "t-moments: %s\n", shcap_errmsg());
+	shcap_h5_abort(f);
+	shcap_h5_close(in);
+	shcap_mesh_free(m);
+	free(x);
+	return st ? 1 : 0;
+}
+
+int main(int argc, char **argv)
+{
+	if (argc == 4 && !strcmp(argv[1], "--write-run"))
+		return write_run(argv[2], argv[3]);
+	check_sphere();
+	check_translated_sphere();
+	check_ellipsoid_shear_plane();
+	check_ellipsoid_general();
+	check_bumpy();
+	check_velocity();
+	check_stresslet();
+	check_errors();
+	return done_testing();
+}
