@@ -137,6 +137,12 @@ static void read_series(shcap_h5 *f, struct series *s)
 
 	if (!shcap_h5_has(f, "/moments"))
 		tool_die(SHCAP_EFORMAT, file, "no group /moments (run shcap-moments first)");
+	s->omega = attr_or_nan(f, "/moments", "/scene", "omega");
+	s->ca = attr_or_nan(f, "/moments", "/scene", "ca");
+	s->height = attr_or_nan(f, "/scene", "/mesh", "height");
+	if (isnan(s->omega))
+		tool_die(SHCAP_EFORMAT, file, "no attribute omega in /moments or /scene: not the "
+		         "moments of a run");
 	if ((st = shcap_h5_shape(f, "/moments/t", &rank, dims)))
 		tool_die(st, file, NULL);
 	if (rank != 1 || dims[0] < 2)
@@ -156,12 +162,6 @@ static void read_series(shcap_h5 *f, struct series *s)
 		for (size_t i = 0; i < s->n; i++)
 			s->h[i] = s->centroid[3 * i + 1];
 	}
-	s->omega = attr_or_nan(f, "/moments", "/scene", "omega");
-	s->ca = attr_or_nan(f, "/moments", "/scene", "ca");
-	s->height = attr_or_nan(f, "/scene", "/mesh", "height");
-	if (isnan(s->omega))
-		tool_die(SHCAP_EFORMAT, file, "no attribute omega in /moments or /scene: not the "
-		         "moments of a run");
 }
 
 static void print_num(const char *sep, double v)
@@ -169,7 +169,7 @@ static void print_num(const char *sep, double v)
 	if (isnan(v))
 		printf("%snan", sep);
 	else
-		printf("%s%.10g", sep, v);
+		printf("%s%.12g", sep, v);
 }
 
 static void write_output(const struct opts *o, shcap_h5 *src, const struct series *s,

@@ -37,7 +37,7 @@ static const char help[] =
 	"      --skalak-c=C         Skalak area-dilation parameter (default 1)\n"
 	"      --t-end=T            final time (default 10 in steady shear)\n"
 	"      --periods=N          final time N 2 pi / W (default 5 when W > 0)\n"
-	"      --dt-out=DT          output interval (default T/20 per period, or 0.1)\n"
+	"      --dt-out=DT          output interval (default T/40, or 0.1 in steady shear)\n"
 	"      --tol=TOL            absolute error per step, units a (default 1e-5)\n"
 	"      --method=NAME        imex4 (default), imex3, imex2, rkf45, rkck or rk8pd\n"
 	"      --threads=N          OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
@@ -116,7 +116,7 @@ static void finish_options(struct options *o)
 	if (!(p->t_end > 0))
 		p->t_end = T > 0 ? 5 * T : 10;
 	if (!(p->dt_out > 0))
-		p->dt_out = T > 0 ? T / 20 : 0.1;
+		p->dt_out = T > 0 ? T / 40 : 0.1;
 	if (o->resume && (!o->out || !strcmp(o->out, "-")))
 		tool_usage("--resume needs -o FILE (it continues FILE.partial)");
 	if (!o->out)

@@ -27,9 +27,12 @@
  *
  * Averages over the window [t_a, t_b] = [N T, (N + P) T], N the periods skipped, P the
  * whole periods left: u_lat_mean = (h(t_b) − h(t_a))/(t_b − t_a), exact for a height that
- * is linear plus T-periodic; ΔN_mean the mean of the constant terms of local fits centred
- * on each of the P periods (drift and harmonics integrate to zero over a period), exact
- * for a linear drift plus harmonics up to K, whatever the sampling.
+ * is linear plus T-periodic when t_a and t_b are output times (an integer number of
+ * outputs per period), else to the interpolation error; ΔN_mean the mean over the P
+ * periods of the constant term of a least-squares fit of a linear drift plus harmonics
+ * k Ω, k <= K = min(8, (m − 3)/2), to the m outputs of each period [t, t + T): for
+ * uniform outputs at an integer number per period that is the sample mean (spectrally
+ * accurate), and for any sampling it is exact for a drift plus harmonics up to K.
  *
  * Steady shear (Ω = 0): the window is the final half of the run (from the first sample at
  * or after its midpoint to the end), d_hat_peak is the final D̂, the phase lag is NaN. */

@@ -42,8 +42,8 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-#ifdef __SSE2__
-#include <emmintrin.h>
+#if defined(__SSE2__)
+#include <immintrin.h>
 #endif
 
 #include "green.h"
@@ -71,6 +71,7 @@ enum { NB = 2 };
 #endif
 enum { BV = 2, BL = BV * NB }; /* vd and lanes per block */
 enum { CHUNK = 32 / BL };      /* blocks per work unit: 32 rotated nodes */
+enum { NI = 8 };               /* lanes of the image sums */
 enum { NF = 6 };          /* fields on the rotated grids: fdS x, y, z; position x, y, z */
 enum { NC = 2 * NF };     /* their cos and sin Legendre sums */
 
@@ -108,7 +109,8 @@ struct shcap_stokes {
 	double *cf;           /* packed coefficients, moff[q]+1 x NC */
 	double *part;         /* nunit x 2 x nt x 3 */
 	double *cpad;         /* 3 x (2q+1)^2: coefficients resized to the image grid */
-	double *ximg, *gimg;  /* 3 x npoints(2q): image-grid positions and weighted loads */
+	double *ximg, *gimg;  /* 3 x img_ld: image-grid positions and weighted loads */
+	size_t img_ld;        /* npoints(2q) rounded up to NI */
 	double *uimg;         /* 3 x np_p */
 	int img_force, img_deg;
 	int nthr;
@@ -316,10 +318,10 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	s->part = xalloc((size_t)s->nunit * 2 * s->nt * 3, &fail);
 	s->uimg = xalloc(3 * s->np_p, &fail);
 	if (s->wall) {
-		size_t n2 = shcap_sht_npoints(s->s2);
+		s->img_ld = (shcap_sht_npoints(s->s2) + NI - 1) / NI * NI;
 		s->cpad = xalloc(3 * shcap_sht_ncoef(2 * q), &fail);
-		s->ximg = xalloc(3 * n2, &fail);
-		s->gimg = xalloc(3 * n2, &fail);
+		s->ximg = xalloc(3 * s->img_ld, &fail);
+		s->gimg = xalloc(3 * s->img_ld, &fail);
 	}
 	if (fail || !s->moff || !s->fr) {
 		shcap_stokes_free(s);
@@ -358,15 +360,15 @@ int shcap_stokes_set_image_degree(shcap_stokes *s, int degree)
 }
 
 /* 1/sqrt of the lanes. sqrt() does not vectorise under -fmath-errno (the default); the
- * SSE2 instructions give the same correctly rounded results. */
+ * vector instructions give the same correctly rounded results. */
 static inline void rsqrt_v(vd *r2)
 {
-#ifdef __SSE2__
-	union { vd v; __m128d h[NB / 2]; } u = { *r2 };
-	const __m128d one = _mm_set1_pd(1.0);
-	for (int i = 0; i < NB / 2; i++)
-		u.h[i] = _mm_div_pd(one, _mm_sqrt_pd(u.h[i]));
-	*r2 = u.v;
+#if defined(__AVX512F__)
+	*r2 = (vd)_mm512_div_pd(_mm512_set1_pd(1.0), _mm512_sqrt_pd((__m512d)*r2));
+#elif defined(__AVX__)
+	*r2 = (vd)_mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd((__m256d)*r2));
+#elif defined(__SSE2__)
+	*r2 = (vd)_mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd((__m128d)*r2));
 #else
 	for (int b = 0; b < NB; b++)
 		(*r2)[b] = 1 / sqrt((*r2)[b]);
@@ -610,45 +612,67 @@ static void pack_coefficients(shcap_stokes *s, const double *x_coef)
 		}
 }
 
+/* u = Σ_i image(x0, X_i) · G_i over npad nodes (X, G: 3 x ld), in NI fixed lanes. */
+static void image_target(const double x0[3], const double *restrict X,
+                         const double *restrict G, size_t npad, size_t ld, double u[3])
+{
+	double a0[NI] = { 0 }, a1[NI] = { 0 }, a2[NI] = { 0 };
+
+	for (size_t i = 0; i < npad; i += NI) {
+		const double *restrict xa = X + i, *restrict xb = xa + ld, *restrict xc = xb + ld;
+		const double *restrict ga = G + i, *restrict gb = ga + ld, *restrict gc = gb + ld;
+		for (int b = 0; b < NI; b++) {
+			const double y[3] = { xa[b], xb[b], xc[b] };
+			const double f0 = ga[b], f1 = gb[b], f2 = gc[b];
+			double S[9];
+			shcap_green_blake_image(x0, y, S);
+			a0[b] += S[0] * f0 + S[1] * f1 + S[2] * f2;
+			a1[b] += S[3] * f0 + S[4] * f1 + S[5] * f2;
+			a2[b] += S[6] * f0 + S[7] * f1 + S[8] * f2;
+		}
+	}
+	u[0] = u[1] = u[2] = 0;
+	for (int b = 0; b < NI; b++)
+		u[0] += a0[b], u[1] += a1[b], u[2] += a2[b];
+}
+
 /* Image part on the degree-deg grid (deg = q or 2q): positions and area-weighted loads
- * at its nodes, then a plain sum per target. */
+ * at its nodes (padded to a multiple of NI with zero loads), then per target a plain
+ * sum in NI fixed lanes. Written so that the compiler can vectorise the inline Blake
+ * kernel over the lanes (GCC does when sqrt need not set errno, -fno-math-errno; not
+ * under an omp simd pragma, whose private arrays defeat it). */
 static void image_part(shcap_stokes *s, int deg, const double *fdS)
 {
 	shcap_sht *sh = deg == s->q ? s->sq : s->s2;
-	const size_t nn = shcap_sht_npoints(sh), np = s->np_p;
+	const size_t nn = shcap_sht_npoints(sh), np = s->np_p, ld = s->img_ld;
+	const size_t npad = (nn + NI - 1) / NI * NI;
 	const int nlon = shcap_sht_nlon(sh), nlat = shcap_sht_nlat(sh);
-	double *X = s->ximg, *G = s->gimg;
+	const double *X = s->ximg;
+	double *G = s->gimg;
 
-	if (deg != s->q) {
-		for (int d = 0; d < 3; d++) {
+	for (int d = 0; d < 3; d++) {
+		if (deg != s->q) {
 			shcap_sht_resize(s->q, s->fcoef + d * shcap_sht_ncoef(s->q), deg, s->cpad);
-			shcap_sht_synthesise(sh, s->cpad, G + d * nn);
+			shcap_sht_synthesise(sh, s->cpad, G + d * ld);
+		} else {
+			memcpy(G + d * ld, fdS + d * nn, nn * sizeof *G);
 		}
-	} else {
-		memcpy(G, fdS, 3 * nn * sizeof *G);
-	}
-	/* X (degree-q positions) is already there for deg == q */
-	for (int j = 0; j < nlat; j++) {
-		double aw = shcap_sht_area_weight(sh, j);
-		for (int k = 0; k < nlon; k++)
-			for (int d = 0; d < 3; d++)
-				G[d * nn + j * nlon + k] *= aw;
+		for (int j = 0; j < nlat; j++) {
+			double aw = shcap_sht_area_weight(sh, j);
+			for (int k = 0; k < nlon; k++)
+				G[d * ld + (size_t)j * nlon + k] *= aw;
+		}
+		for (size_t i = nn; i < npad; i++) /* padding: node 0, no load */
+			s->ximg[d * ld + i] = X[d * ld], G[d * ld + i] = 0;
 	}
 #pragma omp parallel for schedule(static) num_threads(team_size(s))
 	for (size_t t = 0; t < np; t++) {
 		const double x0[3] = { s->x0[t], s->x0[np + t], s->x0[2 * np + t] };
-		double u0 = 0, u1 = 0, u2 = 0, S[9];
-		for (size_t i = 0; i < nn; i++) {
-			const double y[3] = { X[i], X[nn + i], X[2 * nn + i] };
-			const double f0 = G[i], f1 = G[nn + i], f2 = G[2 * nn + i];
-			shcap_green_blake_image(x0, y, S);
-			u0 += S[0] * f0 + S[1] * f1 + S[2] * f2;
-			u1 += S[3] * f0 + S[4] * f1 + S[5] * f2;
-			u2 += S[6] * f0 + S[7] * f1 + S[8] * f2;
-		}
-		s->uimg[t] = u0;
-		s->uimg[np + t] = u1;
-		s->uimg[2 * np + t] = u2;
+		double u3[3];
+		image_target(x0, X, G, npad, ld, u3);
+		s->uimg[t] = u3[0];
+		s->uimg[np + t] = u3[1];
+		s->uimg[2 * np + t] = u3[2];
 	}
 }
 
@@ -661,26 +685,24 @@ static int image_setup(shcap_stokes *s, const double *x_coef, int *deg)
 
 	for (int d = 0; d < 3; d++) {
 		shcap_sht_resize(s->p, x_coef + d * ncp, q, s->cpad);
-		shcap_sht_synthesise(s->sq, s->cpad, s->ximg + d * nn);
+		shcap_sht_synthesise(s->sq, s->cpad, s->ximg + d * s->img_ld);
 		c[d] = x_coef[d * ncp] * 0.5 / sqrt(M_PI); /* mean over the parameter sphere */
 	}
 	for (size_t i = 0; i < nn; i++) {
-		double dx = s->ximg[i] - c[0], dy = s->ximg[nn + i] - c[1],
-		       dz = s->ximg[2 * nn + i] - c[2];
-		hmin = fmin(hmin, s->ximg[nn + i]);
+		const double *X = s->ximg + i;
+		double dx = X[0] - c[0], dy = X[s->img_ld] - c[1], dz = X[2 * s->img_ld] - c[2];
+		hmin = fmin(hmin, X[s->img_ld]);
 		R = fmax(R, sqrt(dx * dx + dy * dy + dz * dz));
 	}
 	if (!(hmin > 0))
 		return shcap_error(SHCAP_EINVAL, "surface not above the wall (lowest node at y = %g)",
 		                   hmin);
 	*deg = s->img_force ? s->img_force : hmin < IMAGE_KAPPA * M_PI * R / q ? 2 * q : q;
-	if (*deg != q) {
-		size_t n2 = shcap_sht_npoints(s->s2);
+	if (*deg != q)
 		for (int d = 0; d < 3; d++) {
 			shcap_sht_resize(s->p, x_coef + d * ncp, 2 * q, s->cpad);
-			shcap_sht_synthesise(s->s2, s->cpad, s->ximg + d * n2);
+			shcap_sht_synthesise(s->s2, s->cpad, s->ximg + d * s->img_ld);
 		}
-	}
 	return 0;
 }
 

@@ -1,0 +1,531 @@
+/* Single-layer velocity (lib/stokes): exact Stokes solutions on spheres and an ellipsoid,
+ * spectral convergence in the quadrature degree q, the wall (image) part against the
+ * point-force mobility corrections and a direct fine-grid sum, the upsampling rule of
+ * the image quadrature, and bitwise independence of the thread count.
+ * Units of stokes.h: μ = 1, u = 1/(8π) ∫ G f dS. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <omp.h>
+
+#include "green.h"
+#include "sht.h"
+#include "status.h"
+#include "stokes.h"
+#include "tap.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* A surface: position X(θ, φ) of a parameter point. */
+typedef void shape_fn(double th, double ph, const void *par, double X[3]);
+/* A load f at the point x with outward unit normal n. */
+typedef void load_fn(const double x[3], const double n[3], const void *par, double f[3]);
+
+struct sphere { double R, c[3]; };
+
+static void shape_sphere(double th, double ph, const void *par, double X[3])
+{
+	const struct sphere *s = par;
+	X[0] = s->c[0] + s->R * sin(th) * cos(ph);
+	X[1] = s->c[1] + s->R * sin(th) * sin(ph);
+	X[2] = s->c[2] + s->R * cos(th);
+}
+
+static void shape_ellipsoid(double th, double ph, const void *par, double X[3])
+{
+	(void)par;
+	X[0] = 1.2 * sin(th) * cos(ph);
+	X[1] = 1.0 * sin(th) * sin(ph);
+	X[2] = 0.8 * cos(th);
+}
+
+/* A smooth non-axisymmetric deformed sphere (centre height in par, may be 0). */
+static void shape_deformed(double th, double ph, const void *par, double X[3])
+{
+	const double *h = par;
+	double r = 1 + 0.15 * sin(th) * sin(th) * cos(2 * ph) + 0.1 * cos(th) * sin(th) * sin(ph) +
+	           0.05 * cos(3 * th);
+	X[0] = r * sin(th) * cos(ph);
+	X[1] = *h + r * sin(th) * sin(ph);
+	X[2] = r * cos(th);
+}
+
+static void load_const(const double x[3], const double n[3], const void *par, double f[3])
+{
+	const double *e = par;
+	(void)x, (void)n;
+	f[0] = e[0], f[1] = e[1], f[2] = e[2];
+}
+
+/* f = 3 Ω × (x − c): par = Ω[3], c[3] */
+static void load_rotation(const double x[3], const double n[3], const void *par, double f[3])
+{
+	const double *O = par, *c = O + 3, r[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
+	(void)n;
+	f[0] = 3 * (O[1] * r[2] - O[2] * r[1]);
+	f[1] = 3 * (O[2] * r[0] - O[0] * r[2]);
+	f[2] = 3 * (O[0] * r[1] - O[1] * r[0]);
+}
+
+static void load_normal(const double x[3], const double n[3], const void *par, double f[3])
+{
+	const double p0 = *(const double *)par;
+	(void)x;
+	f[0] = p0 * n[0], f[1] = p0 * n[1], f[2] = p0 * n[2];
+}
+
+/* Smooth, with normal and tangential parts; par: centre height. */
+static void load_smooth(const double x[3], const double n[3], const void *par, double f[3])
+{
+	const double y = x[1] - *(const double *)par;
+	f[0] = 0.3 * x[2] + (1 + 0.5 * y) * n[0] + 0.2 * sin(x[0]);
+	f[1] = 0.2 * x[0] + (1 + 0.5 * y) * n[1];
+	f[2] = -0.1 + (1 + 0.5 * y) * n[2] + 0.3 * x[0] * y;
+}
+
+struct surf {
+	int p, q;
+	shcap_sht *sp, *sq;
+	size_t npp, npq, ncp;
+	double *xc;   /* 3 x (p+1)^2 */
+	double *xp;   /* 3 x npp: positions at the degree-p nodes */
+	double *fdS;  /* 3 x npq */
+};
+
+/* Position coefficients by analysis of grid values of the shape on the degree-p grid;
+ * the load from the current normal and area element (derivatives of the coefficients
+ * on the degree-q grid, DESIGN §3): fdS = f (x_θ × x_φ)/(|x_θ × x_φ| sin θ) |...|. */
+static void surf_init(struct surf *S, int p, int q, shape_fn *shape, const void *spar)
+{
+	S->p = p, S->q = q;
+	S->sp = shcap_sht_alloc(p), S->sq = shcap_sht_alloc(q);
+	S->npp = shcap_sht_npoints(S->sp), S->npq = shcap_sht_npoints(S->sq);
+	S->ncp = shcap_sht_ncoef(p);
+	S->xc = malloc(3 * S->ncp * sizeof(double));
+	S->xp = malloc(3 * S->npp * sizeof(double));
+	S->fdS = malloc(3 * S->npq * sizeof(double));
+	int nlon = shcap_sht_nlon(S->sp);
+	const double *ct = shcap_sht_cos_theta(S->sp);
+	for (int j = 0; j <= p; j++)
+		for (int k = 0; k < nlon; k++) {
+			double X[3];
+			shape(acos(ct[j]), shcap_sht_phi(S->sp, k), spar, X);
+			for (int d = 0; d < 3; d++)
+				S->xp[d * S->npp + j * nlon + k] = X[d];
+		}
+	for (int d = 0; d < 3; d++)
+		shcap_sht_analyse(S->sp, S->xp + d * S->npp, S->xc + d * S->ncp);
+	/* positions at the nodes as the solver sees them: synthesis of the coefficients */
+	for (int d = 0; d < 3; d++)
+		shcap_sht_synthesise(S->sp, S->xc + d * S->ncp, S->xp + d * S->npp);
+}
+
+static void surf_load(struct surf *S, load_fn *load, const void *lpar)
+{
+	size_t n = S->npq, ncq = shcap_sht_ncoef(S->q);
+	double *c = malloc(ncq * sizeof *c), *g = malloc(9 * n * sizeof *g);
+	int nlon = shcap_sht_nlon(S->sq);
+	const double *st = shcap_sht_sin_theta(S->sq);
+
+	for (int d = 0; d < 3; d++) {
+		shcap_sht_resize(S->p, S->xc + d * S->ncp, S->q, c);
+		shcap_sht_synthesise_grad(S->sq, c, g + d * n, g + (3 + d) * n, g + (6 + d) * n);
+	}
+	for (int j = 0; j <= S->q; j++)
+		for (int k = 0; k < nlon; k++) {
+			size_t i = (size_t)j * nlon + k;
+			double x[3], a[3], b[3], N[3], f[3], nn[3], J;
+			for (int d = 0; d < 3; d++)
+				x[d] = g[d * n + i], a[d] = g[(3 + d) * n + i], b[d] = g[(6 + d) * n + i];
+			N[0] = a[1] * b[2] - a[2] * b[1];
+			N[1] = a[2] * b[0] - a[0] * b[2];
+			N[2] = a[0] * b[1] - a[1] * b[0];
+			J = sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+			for (int d = 0; d < 3; d++)
+				nn[d] = N[d] / J;
+			load(x, nn, lpar, f);
+			for (int d = 0; d < 3; d++)
+				S->fdS[d * n + i] = f[d] * J / st[j];
+		}
+	free(c), free(g);
+}
+
+static void surf_free(struct surf *S)
+{
+	shcap_sht_free(S->sp), shcap_sht_free(S->sq);
+	free(S->xc), free(S->xp), free(S->fdS);
+}
+
+/* Velocity of the surface S with its load; wall as in stokes.h; image degree forced. */
+static double *velocity(const struct surf *S, int wall, int img_deg)
+{
+	shcap_stokes *st = shcap_stokes_alloc(S->p, S->q, wall);
+	double *u = malloc(3 * S->npp * sizeof *u);
+	int r;
+
+	if (!st) {
+		ok(0, "shcap_stokes_alloc(%d, %d, %d): %s", S->p, S->q, wall, shcap_errmsg());
+		exit(done_testing());
+	}
+	if (img_deg)
+		shcap_stokes_set_image_degree(st, img_deg);
+	r = shcap_stokes_velocity(st, S->xc, S->fdS, u);
+	if (r)
+		ok(0, "shcap_stokes_velocity: %s", shcap_errmsg());
+	shcap_stokes_free(st);
+	return u;
+}
+
+static double maxabs(const double *a, size_t n)
+{
+	double m = 0;
+	for (size_t i = 0; i < n; i++)
+		m = fmax(m, fabs(a[i]));
+	return m;
+}
+
+static double maxdiff(const double *a, const double *b, size_t n)
+{
+	double m = 0;
+	for (size_t i = 0; i < n; i++)
+		m = fmax(m, fabs(a[i] - b[i]));
+	return m;
+}
+
+/* 1. A uniform load e on a sphere of radius 1: u = (2/3) e on the sphere (the traction
+ * of a translating rigid sphere, U = F/(6π) with F = 4π e). */
+static void test_uniform(int p, int q)
+{
+	const struct sphere sph = { 1, { 0, 0, 0 } };
+	const double e[3] = { 0.3, -1.1, 0.7 };
+	struct surf S;
+	double err = 0, *u;
+
+	surf_init(&S, p, q, shape_sphere, &sph);
+	surf_load(&S, load_const, e);
+	u = velocity(&S, 0, 0);
+	for (size_t i = 0; i < S.npp; i++)
+		for (int d = 0; d < 3; d++)
+			err = fmax(err, fabs(u[d * S.npp + i] - 2.0 / 3 * e[d]));
+	ok_abs(err, 0, 1e-12, "p=%d q=%d: uniform load e on the unit sphere gives u = (2/3) e "
+	       "at every node (max error)", p, q);
+	free(u);
+	surf_free(&S);
+}
+
+/* 2. f = 3 Ω × x on the unit sphere: rigid rotation u = Ω × x (torque 8π Ω). */
+static void test_rotation(int p, int q)
+{
+	const struct sphere sph = { 1, { 0, 0, 0 } };
+	const double Oc[6] = { 0.3, -0.7, 0.5, 0, 0, 0 };
+	struct surf S;
+	double err = 0, *u;
+
+	surf_init(&S, p, q, shape_sphere, &sph);
+	surf_load(&S, load_rotation, Oc);
+	u = velocity(&S, 0, 0);
+	for (size_t i = 0; i < S.npp; i++) {
+		const double x = S.xp[i], y = S.xp[S.npp + i], z = S.xp[2 * S.npp + i];
+		const double w[3] = { Oc[1] * z - Oc[2] * y, Oc[2] * x - Oc[0] * z,
+		                      Oc[0] * y - Oc[1] * x };
+		for (int d = 0; d < 3; d++)
+			err = fmax(err, fabs(u[d * S.npp + i] - w[d]));
+	}
+	ok_abs(err, 0, 1e-12, "p=%d q=%d: f = 3 Ω × x on the unit sphere gives u = Ω × x "
+	       "(max error)", p, q);
+	free(u);
+	surf_free(&S);
+}
+
+/* 3. A uniform normal load on a closed surface drives no flow (∫ G·n dS = 0 for x0 on
+ * the surface): ellipsoid with semi-axes 1.2, 1, 0.8, p0 = 1. */
+static void test_normal(int p, int q, double tol)
+{
+	const double p0 = 1;
+	struct surf S;
+	double *u;
+
+	surf_init(&S, p, q, shape_ellipsoid, NULL);
+	surf_load(&S, load_normal, &p0);
+	u = velocity(&S, 0, 0);
+	ok_abs(maxabs(u, 3 * S.npp), 0, tol, "p=%d q=%d: uniform normal load on an ellipsoid "
+	       "(1.2, 1, 0.8) gives u = 0 (max |u|; u of a unit uniform load is 0.67)", p, q);
+	free(u);
+	surf_free(&S);
+}
+
+/* 4. Spectral convergence in q on a deformed sphere with a smooth load: the error
+ * against q = 4p decreases geometrically. */
+static void test_convergence(int p)
+{
+	const double h = 0;
+	const int qs[] = { p, p + p / 4, p + p / 2, 2 * p, 2 * p + p / 2, 3 * p };
+	const int nq = sizeof qs / sizeof *qs;
+	double *uref, err[sizeof qs / sizeof *qs], scale;
+	struct surf S;
+	int mono = 1;
+
+	surf_init(&S, p, 4 * p, shape_deformed, &h);
+	surf_load(&S, load_smooth, &h);
+	uref = velocity(&S, 0, 0);
+	scale = maxabs(uref, 3 * S.npp);
+	surf_free(&S);
+	printf("# p = %d, deformed sphere, smooth load, reference q = %d, max|u| = %.3f\n",
+	       p, 4 * p, scale);
+	printf("#    q   max|u - u_ref| / max|u_ref|\n");
+	for (int i = 0; i < nq; i++) {
+		double *u;
+		surf_init(&S, p, qs[i], shape_deformed, &h);
+		surf_load(&S, load_smooth, &h);
+		u = velocity(&S, 0, 0);
+		err[i] = maxdiff(u, uref, 3 * S.npp) / scale;
+		printf("#  %3d   %.3e\n", qs[i], err[i]);
+		if (i && !(err[i] < err[i - 1] / 3))
+			mono = 0;
+		free(u);
+		surf_free(&S);
+	}
+	ok(mono, "p=%d: error against q = 4p falls by at least 3x at every step of q (%d..%d)",
+	   p, qs[0], qs[nq - 1]);
+	ok(err[nq - 1] < 1e-9 * 1 && err[nq - 1] < 1e-5 * err[0],
+	   "p=%d: q = 3p reaches %.2e relative (< 1e-9, and 1e5 below q = p: %.2e)", p,
+	   err[nq - 1], err[0]);
+	free(uref);
+}
+
+/* Image part by a direct sum on the degree-Q grid (Q large): positions and the load
+ * from the same coefficients, the image tensor of green.h. */
+static void image_direct(const struct surf *S, load_fn *load, const void *lpar, int Q,
+                         double *u)
+{
+	struct surf F = *S;
+	size_t n;
+
+	F.q = Q;
+	F.sq = shcap_sht_alloc(Q);
+	F.npq = n = shcap_sht_npoints(F.sq);
+	F.fdS = malloc(3 * n * sizeof(double));
+	surf_load(&F, load, lpar);
+	double *X = malloc(3 * n * sizeof *X), *c = malloc(shcap_sht_ncoef(Q) * sizeof *c);
+	for (int d = 0; d < 3; d++) {
+		shcap_sht_resize(S->p, S->xc + d * S->ncp, Q, c);
+		shcap_sht_synthesise(F.sq, c, X + d * n);
+	}
+	int nlon = shcap_sht_nlon(F.sq);
+	for (size_t t = 0; t < S->npp; t++) {
+		const double x0[3] = { S->xp[t], S->xp[S->npp + t], S->xp[2 * S->npp + t] };
+		double a[3] = { 0, 0, 0 };
+		for (size_t i = 0; i < n; i++) {
+			const double y[3] = { X[i], X[n + i], X[2 * n + i] };
+			double K[9], w = shcap_sht_area_weight(F.sq, (int)(i / nlon));
+			shcap_green_blake_image(x0, y, K);
+			for (int r = 0; r < 3; r++)
+				for (int s = 0; s < 3; s++)
+					a[r] += w * K[3 * r + s] * F.fdS[s * n + i];
+		}
+		for (int d = 0; d < 3; d++)
+			u[d * S->npp + t] = a[d] / (8 * M_PI);
+	}
+	free(X), free(c), free(F.fdS);
+	shcap_sht_free(F.sq);
+}
+
+/* 5. Wall. (a) Far from the wall the image part of a uniform load on a sphere is the
+ * self-image of a point force: mean velocity −(9/16)(a/H) U0 parallel and −(9/8)(a/H) U0
+ * normal to the wall, U0 = 2/3, up to O((a/H)^3). (b) Near the wall it equals a direct
+ * sum on a fine grid. (c) The image quadrature needs the finer grid when the capsule is
+ * within a grid spacing of the wall, and the rule picks it. */
+static void test_wall_far(int p, int q, double H)
+{
+	const struct sphere sph = { 1, { 0.4, H, -0.3 } };
+	const double U0 = 2.0 / 3, e[2][3] = { { 1, 0, 0 }, { 0, 1, 0 } };
+	const double want[2] = { -9.0 / 16 / H * U0, -9.0 / 8 / H * U0 };
+	const char *name[2] = { "parallel", "normal" };
+	struct surf S;
+
+	surf_init(&S, p, q, shape_sphere, &sph);
+	for (int c = 0; c < 2; c++) {
+		double *uw, *u0, mean[3] = { 0, 0, 0 }, spread = 0;
+		surf_load(&S, load_const, e[c]);
+		uw = velocity(&S, 1, 0);
+		u0 = velocity(&S, 0, 0);
+		int nlon = shcap_sht_nlon(S.sp);
+		for (size_t i = 0; i < S.npp; i++)
+			for (int d = 0; d < 3; d++)
+				mean[d] += shcap_sht_area_weight(S.sp, (int)(i / nlon)) *
+				           (uw[d * S.npp + i] - u0[d * S.npp + i]) / (4 * M_PI);
+		for (size_t i = 0; i < S.npp; i++)
+			spread = fmax(spread, fabs(uw[c * S.npp + i] - u0[c * S.npp + i] - want[c]));
+		ok_abs(mean[c], want[c], pow(1 / H, 3) * U0,
+		       "H=%g: mean image velocity of a uniform %s load = −(%s)(a/H) U0 "
+		       "to (a/H)^3 U0", H, name[c], c ? "9/8" : "9/16");
+		ok_abs(fabs(mean[1 - c]) + fabs(mean[2]), 0, 1e-14,
+		       "H=%g: %s load: no mean image velocity across it", H, name[c]);
+		ok_abs(spread, 0, 2 * pow(1 / H, 2) * U0, "H=%g: %s load: image velocity at every "
+		       "node within 2 (a/H)^2 U0 of the point-force value", H, name[c]);
+		free(uw), free(u0);
+	}
+	surf_free(&S);
+}
+
+static void test_wall_direct(int p, int q, double H)
+{
+	const struct sphere sph = { 1, { 0.2, H, 0.1 } };
+	const double Oc[6] = { 0.3, -0.7, 0.5, 0.2, H, 0.1 };
+	struct surf S;
+	double *uw, *u0, *ud = NULL;
+
+	surf_init(&S, p, q, shape_sphere, &sph);
+	surf_load(&S, load_rotation, Oc);
+	uw = velocity(&S, 1, 0);
+	u0 = velocity(&S, 0, 0);
+	ud = malloc(3 * S.npp * sizeof *ud);
+	image_direct(&S, load_rotation, Oc, 96, ud);
+	for (size_t i = 0; i < 3 * S.npp; i++)
+		uw[i] -= u0[i];
+	ok_abs(maxdiff(uw, ud, 3 * S.npp), 0, 1e-12 * maxabs(ud, 3 * S.npp) + 1e-15,
+	       "p=%d q=%d H=%g, rotation load: image part = direct sum on the degree-96 grid "
+	       "(max |diff|, max |u_img| = %.3g)", p, q, H, maxabs(ud, 3 * S.npp));
+	free(uw), free(u0), free(ud);
+	surf_free(&S);
+}
+
+/* Error of the image part with degree q and 2q against a direct fine sum, deformed
+ * capsule with lowest point at hmin (centre height found by trial). */
+static void image_errors(int p, int q, double hc, double *eq, double *e2q, int *rule,
+                         double *hmin)
+{
+	struct surf S;
+	double *uq, *u2, *u0, *ud, sc;
+	shcap_stokes *st;
+
+	surf_init(&S, p, q, shape_deformed, &hc);
+	surf_load(&S, load_smooth, &hc);
+	*hmin = INFINITY;
+	{ /* lowest point on a fine grid */
+		struct surf F;
+		surf_init(&F, p, 4 * q, shape_deformed, &hc);
+		double *c = malloc(shcap_sht_ncoef(4 * q) * sizeof *c);
+		double *g = malloc(shcap_sht_npoints(F.sq) * sizeof *g);
+		shcap_sht_resize(p, S.xc + S.ncp, 4 * q, c);
+		shcap_sht_synthesise(F.sq, c, g);
+		for (size_t i = 0; i < shcap_sht_npoints(F.sq); i++)
+			*hmin = fmin(*hmin, g[i]);
+		free(c), free(g);
+		surf_free(&F);
+	}
+	uq = velocity(&S, 1, q);
+	u2 = velocity(&S, 1, 2 * q);
+	u0 = velocity(&S, 0, 0);
+	ud = malloc(3 * S.npp * sizeof *ud);
+	image_direct(&S, load_smooth, &hc, 8 * q, ud);
+	for (size_t i = 0; i < 3 * S.npp; i++)
+		uq[i] -= u0[i], u2[i] -= u0[i];
+	sc = maxabs(ud, 3 * S.npp);
+	*eq = maxdiff(uq, ud, 3 * S.npp) / sc;
+	*e2q = maxdiff(u2, ud, 3 * S.npp) / sc;
+	st = shcap_stokes_alloc(p, q, 1);
+	shcap_stokes_velocity(st, S.xc, S.fdS, u0);
+	*rule = shcap_stokes_image_degree(st);
+	shcap_stokes_free(st);
+	free(uq), free(u2), free(u0), free(ud);
+	surf_free(&S);
+}
+
+static void test_wall_upsampling(int p, int q)
+{
+	/* the deformed shape's lowest point is 1.0 below its centre height, within 1e-2 */
+	const double gaps[] = { 0.4, 0.2, 0.1, 0.05, 0.025 };
+	const int ng = sizeof gaps / sizeof *gaps;
+	int rules_ok = 1, better = 1;
+
+	printf("# p = %d, q = %d: image part, deformed capsule, relative error against a "
+	       "degree-%d direct sum\n", p, q, 8 * q);
+	printf("#  h_min   h_min q/(pi R)   degree q    degree 2q   rule\n");
+	for (int i = 0; i < ng; i++) {
+		double eq, e2q, hmin, hc = 0;
+		int rule;
+		/* find the centre height that puts the lowest point at gaps[i] */
+		image_errors(p, q, 1.0, &eq, &e2q, &rule, &hmin);
+		hc = 1.0 + gaps[i] - hmin;
+		image_errors(p, q, hc, &eq, &e2q, &rule, &hmin);
+		/* R of the deformed shape is about 1.15 */
+		printf("#  %.3f   %.2f             %.2e    %.2e    %d\n", hmin,
+		       hmin * q / (M_PI * 1.15), eq, e2q, rule);
+		if (hmin < 0.1 && !(e2q < eq / 10))
+			better = 0;
+		/* the rule: 2q below 1.5 π R/q (R ≈ 1.15 here), q above */
+		if ((rule == 2 * q) != (hmin < 1.5 * M_PI * 1.15 / q))
+			rules_ok = rules_ok && fabs(hmin - 1.5 * M_PI * 1.15 / q) < 0.05;
+	}
+	ok(better, "p=%d q=%d: for h_min < 0.1 the degree-2q image quadrature is at least 10x "
+	   "more accurate than degree q", p, q);
+	ok(rules_ok, "p=%d q=%d: the rule picks 2q exactly when h_min < 1.5 π R / q", p, q);
+}
+
+/* 6. Same result, to the bit, with 1 and 2 threads (deformed capsule near a wall). */
+static void test_threads(int p, int q)
+{
+	const double hc = 1.3;
+	struct surf S;
+	double *u1, *u2;
+
+	omp_set_num_threads(2);
+	surf_init(&S, p, q, shape_deformed, &hc);
+	surf_load(&S, load_smooth, &hc);
+	shcap_stokes *st = shcap_stokes_alloc(p, q, 1);
+	u1 = malloc(3 * S.npp * sizeof *u1);
+	u2 = malloc(3 * S.npp * sizeof *u2);
+	omp_set_num_threads(1);
+	shcap_stokes_velocity(st, S.xc, S.fdS, u1);
+	omp_set_num_threads(2);
+	shcap_stokes_velocity(st, S.xc, S.fdS, u2);
+	ok(memcmp(u1, u2, 3 * S.npp * sizeof *u1) == 0,
+	   "p=%d q=%d: velocity with 1 and 2 OpenMP threads is bitwise identical", p, q);
+	shcap_stokes_free(st);
+	free(u1), free(u2);
+	surf_free(&S);
+}
+
+static void test_errors(void)
+{
+	const struct sphere sph = { 1, { 0, 0.5, 0 } };
+	const double e[3] = { 1, 0, 0 };
+	struct surf S;
+	double *u;
+	shcap_stokes *st = shcap_stokes_alloc(8, 4, 0);
+
+	ok(st == NULL && strlen(shcap_errmsg()) > 0, "q < p is refused: %s", shcap_errmsg());
+	surf_init(&S, 6, 12, shape_sphere, &sph);
+	surf_load(&S, load_const, e);
+	st = shcap_stokes_alloc(6, 12, 1);
+	u = malloc(3 * S.npp * sizeof *u);
+	ok(shcap_stokes_velocity(st, S.xc, S.fdS, u) == SHCAP_EINVAL,
+	   "a surface reaching below the wall is an error: %s", shcap_errmsg());
+	shcap_stokes_free(st);
+	shcap_stokes_free(NULL);
+	free(u);
+	surf_free(&S);
+}
+
+int main(void)
+{
+	test_uniform(8, 16);
+	test_uniform(8, 8);
+	test_uniform(7, 14);
+	test_rotation(8, 16);
+	test_rotation(7, 11);
+	test_normal(8, 16, 1e-5);
+	test_normal(16, 32, 1e-8);
+	test_convergence(8);
+	test_wall_far(8, 16, 20);
+	test_wall_direct(8, 16, 1.5);
+	test_wall_direct(7, 14, 1.2);
+	test_wall_upsampling(8, 16);
+	test_threads(8, 16);
+	test_errors();
+	return done_testing();
+}
