@@ -15,7 +15,9 @@ BENCH     = $(BENCH_SRC:tests/bench/%.c=build/bench/%)
 MAN1      = $(wildcard man/man1/*.1)
 MAN5      = $(wildcard man/man5/*.5)
 
-.PHONY: all deps check test bench demo install uninstall clean lint-man
+.PHONY: all deps check test bench demo install uninstall clean lint-man unit
+# Objects of the tools are intermediate to make; keep them so nothing rebuilds twice.
+.SECONDARY:
 
 all: build/libshcap.a $(TOOLS)
 

@@ -17,24 +17,28 @@
  *     α_m = a_m cos mΦ + b_m sin mΦ, β_m = b_m cos mΦ − a_m sin mΦ the value at target l is
  *     Σ_m α_m cos(m φ0_l) + β_m sin(m φ0_l), a real DFT of length 2p+2 after folding m
  *     modulo 2p+2; evaluated directly with its two symmetries (l ↔ −l, l ↔ P − l), about
- *     P² multiply-adds for P = p+1 (2p+2 = 2·17 at p = 16 has no fast factorisation; a
- *     batched FFTW c2r of that length measured 94 ns, the direct sum is faster here).
+ *     P² multiply-adds for P = p+1 (2p+2 = 2·17 at p = 16 has no fast factorisation: a
+ *     batched FFTW c2r of length 34 measured 94 ns, this sum about 50 ns per lane).
  * So the Legendre sums cost O(q^2) per unique node, (p+1)/2 latitude pairs x
  * (q+1)(q+2) unique nodes: O(p q^4) = O(p^5) in all; the Legendre functions come from
  * their three-term recurrence on the fly (a table of them would take
  * (p/2)(q+1)(q+2)(q+1)(q+2)/2 doubles, 45 MB at p = 16 and 310 MB at p = 24, and reading
  * it is slower than recomputing it).
  *
- * Work: a unit is one latitude pair times a chunk of blocks of NB unique rotated nodes
+ * Work: a unit is one latitude pair times a chunk of blocks of BL unique rotated nodes
  * (lanes, vectorised); it accumulates lane-wise partial sums for its 2 (2p+2) targets,
  * reduced in a fixed order at the end, so the result is the same for any thread count.
+ * Memory: the tables are O(p q^2) (geometry) and O(q^2); the scratch per thread
+ * O(q^2 + p^2) (80 KB at p = 16); with a wall the transform tables of the image grids
+ * dominate (q, 2q, 4q: 21 MB at p = 16, 70 MB at p = 24).
  *
- * Image part (wall): plain quadrature over the nodes of the degree-q grid, or of the
- * degree-2q grid (loads and positions resampled from their coefficients) when the
- * capsule is close to the wall: the quadrature error of a field with a singularity at
- * distance d from the surface (here the mirror image, d = 2 h_min) on a grid with node
- * spacing Δ ≈ π R/q decays like exp(−c d/Δ); the rule below upsamples when
- * h_min < IMAGE_KAPPA π R / q, R the largest distance of a node from the mean position. */
+ * Image part (wall): plain quadrature over the nodes of the degree-d grid, loads and
+ * positions resampled from their coefficients, d = q, 2q or 4q. The image kernel of a
+ * target is singular at its mirror point, 2 h_min or more from the surface, and the
+ * grid quadrature error decays like exp(−c h_min d / (π R)) (node spacing π R / d, R the
+ * largest distance of a node from the mean position): d is the smallest of q, 2q, 4q
+ * with h_min d / (π R) >= IMAGE_XI, so the image part keeps about the accuracy of the
+ * free-space part down to h_min ≈ 0.6 π R / q (t-stokes.c measures it). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -75,9 +79,12 @@ enum { NI = 8 };               /* lanes of the image sums */
 enum { NF = 6 };          /* fields on the rotated grids: fdS x, y, z; position x, y, z */
 enum { NC = 2 * NF };     /* their cos and sin Legendre sums */
 
-/* Upsample the image quadrature when h_min < IMAGE_KAPPA π R / q (see above and
- * t-stokes.c, which measures the error of both grids against h_min). */
-#define IMAGE_KAPPA 1.5
+/* Image quadrature degree: the smallest d of q, 2q, 4q with h_min d / (π R) >= IMAGE_XI
+ * (4q if none). Measured (t-stokes.c prints it): the degree-d error is about 1e-10
+ * (p = 8) and 1e-11 (p = 16) relative at h_min d/(π R) = 2.5, and grows tenfold per 0.3
+ * below that. */
+#define IMAGE_XI 2.5
+enum { IMAGE_LEVELS = 3 }; /* q, 2q, 4q */
 
 typedef double vd __attribute__((vector_size(NB * sizeof(double))));
 typedef long long vl __attribute__((vector_size(NB * sizeof(double)))); /* masks */
@@ -95,7 +102,9 @@ struct shcap_stokes {
 	int nt, P, L;         /* targets per latitude 2p+2, P = p+1, L = P/2 */
 	int npair, nblk, nchunk, nunit;
 	size_t np_p, np_q;
-	shcap_sht *sp, *sq, *s2; /* degree p, q, 2q (wall only) */
+	shcap_sht *sp, *sq;   /* degree p, q */
+	shcap_sht *si[IMAGE_LEVELS]; /* image grids q (= sq), 2q, 4q (wall only) */
+	int img_max;          /* finest image degree */
 	vd *geo;              /* npair x nblk x 6 x BV: cos Θ, sin Θ, cos Φ, sin Φ, W1, W2 */
 	double *ra, *rab;     /* recurrence coefficients a, a b of (n, m) at moff[m] + n − m */
 	double *fmm;          /* q+1: sqrt((2m+1)/(2m)) */
@@ -108,9 +117,9 @@ struct shcap_stokes {
 	double *x0;           /* 3 x np_p: target positions */
 	double *cf;           /* packed coefficients, moff[q]+1 x NC */
 	double *part;         /* nunit x 2 x nt x 3 */
-	double *cpad;         /* 3 x (2q+1)^2: coefficients resized to the image grid */
+	double *cpad;         /* (img_max+1)^2: coefficients resized to the image grid */
 	double *ximg, *gimg;  /* 3 x img_ld: image-grid positions and weighted loads */
-	size_t img_ld;        /* npoints(2q) rounded up to NI */
+	size_t img_ld;        /* npoints(img_max) rounded up to NI */
 	double *uimg;         /* 3 x np_p */
 	int img_force, img_deg;
 	int nthr;
@@ -135,7 +144,8 @@ void shcap_stokes_free(shcap_stokes *s)
 		return;
 	shcap_sht_free(s->sp);
 	shcap_sht_free(s->sq);
-	shcap_sht_free(s->s2);
+	for (int i = 1; i < IMAGE_LEVELS; i++)
+		shcap_sht_free(s->si[i]);
 	free(s->geo);
 	free(s->ra);
 	free(s->rab);
@@ -158,7 +168,7 @@ void shcap_stokes_free(shcap_stokes *s)
 	free(s);
 }
 
-/* Rotated-grid geometry of every latitude pair, in blocks of NB lanes. */
+/* Rotated-grid geometry of every latitude pair, in blocks of BL lanes. */
 static void build_geometry(shcap_stokes *s)
 {
 	const int q = s->q, nrot = 2 * q + 2, nu = q + 2;
@@ -198,15 +208,13 @@ static void build_geometry(shcap_stokes *s)
 				double t = ((2 * n + 1) * ct[j] * Pn - n * Pm) / (n + 1);
 				Pm = Pn, Pn = t, sum += t;
 			}
-			if (q == 0)
-				sum = 1;
 			W = wgl[j] * 2 * M_PI / nrot * sum * st[j] / sqrt(0.5 * (1 + ct[j]));
 			g[4 * BL] = valid ? W : 0;
 			g[5 * BL] = valid && u != 0 && 2 * u != nrot ? W : 0;
 		}
 }
 
-static int build_tables(shcap_stokes *s)
+static void build_tables(shcap_stokes *s)
 {
 	const int q = s->q, P = s->P, nt = s->nt;
 	int m, n, l, r;
@@ -239,7 +247,6 @@ static int build_tables(shcap_stokes *s)
 			s->cosT[l * (P + 1) + r] = cos(M_PI * k / P);
 			s->sinT[l * (P + 1) + r] = sin(M_PI * k / P);
 		}
-	return 0;
 }
 
 static int alloc_scratch(shcap_stokes *s)
@@ -271,9 +278,9 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	shcap_stokes *s;
 	int fail = 0, nthr = 1;
 
-	if (p < 1 || q < p || 2 * q > SHCAP_SHT_PMAX) {
+	if (p < 1 || q < p || q > SHCAP_SHT_PMAX) {
 		shcap_error(SHCAP_EINVAL, "Stokes degrees p = %d, q = %d: need 1 <= p <= q <= %d",
-		            p, q, SHCAP_SHT_PMAX / 2);
+		            p, q, SHCAP_SHT_PMAX);
 		return NULL;
 	}
 	s = calloc(1, sizeof *s);
@@ -295,10 +302,18 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	s->nblk = ((q + 1) * (q + 2) + BL - 1) / BL;
 	s->nchunk = (s->nblk + CHUNK - 1) / CHUNK;
 	s->nunit = s->npair * s->nchunk;
-	if (!(s->sp = shcap_sht_alloc(p)) || !(s->sq = shcap_sht_alloc(q)) ||
-	    (s->wall && !(s->s2 = shcap_sht_alloc(2 * q)))) {
+	if (!(s->sp = shcap_sht_alloc(p)) || !(s->sq = shcap_sht_alloc(q))) {
 		shcap_stokes_free(s);
 		return NULL;
+	}
+	s->si[0] = s->sq;
+	s->img_max = q;
+	for (int i = 1; s->wall && i < IMAGE_LEVELS && 2 * s->img_max <= SHCAP_SHT_PMAX; i++) {
+		if (!(s->si[i] = shcap_sht_alloc(2 * s->img_max))) {
+			shcap_stokes_free(s);
+			return NULL;
+		}
+		s->img_max *= 2;
 	}
 	s->np_p = shcap_sht_npoints(s->sp);
 	s->np_q = shcap_sht_npoints(s->sq);
@@ -318,8 +333,12 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	s->part = xalloc((size_t)s->nunit * 2 * s->nt * 3, &fail);
 	s->uimg = xalloc(3 * s->np_p, &fail);
 	if (s->wall) {
-		s->img_ld = (shcap_sht_npoints(s->s2) + NI - 1) / NI * NI;
-		s->cpad = xalloc(3 * shcap_sht_ncoef(2 * q), &fail);
+		size_t n = shcap_sht_npoints(s->si[0]);
+		for (int i = 1; i < IMAGE_LEVELS; i++)
+			if (s->si[i])
+				n = shcap_sht_npoints(s->si[i]);
+		s->img_ld = (n + NI - 1) / NI * NI;
+		s->cpad = xalloc(shcap_sht_ncoef(s->img_max), &fail);
 		s->ximg = xalloc(3 * s->img_ld, &fail);
 		s->gimg = xalloc(3 * s->img_ld, &fail);
 	}
@@ -337,24 +356,31 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	return s;
 }
 
+#ifdef _OPENMP
 /* Threads for a call: as many as OpenMP would use, at most as many as have scratch. */
 static int team_size(const shcap_stokes *s)
 {
-#ifdef _OPENMP
 	int n = omp_get_max_threads();
 	return n < s->nthr ? n : s->nthr;
-#else
-	return s->nthr;
-#endif
 }
+#endif
 
 int shcap_stokes_image_degree(const shcap_stokes *s) { return s->wall ? s->img_deg : 0; }
 
+/* The image grid of degree deg (q, 2q, 4q), or NULL. */
+static shcap_sht *image_grid(const shcap_stokes *s, int deg)
+{
+	for (int i = 0, d = s->q; i < IMAGE_LEVELS; i++, d *= 2)
+		if (d == deg)
+			return s->si[i];
+	return NULL;
+}
+
 int shcap_stokes_set_image_degree(shcap_stokes *s, int degree)
 {
-	if (degree != 0 && degree != s->q && degree != 2 * s->q)
-		return shcap_error(SHCAP_EINVAL, "image degree %d: not 0, %d or %d", degree, s->q,
-		                   2 * s->q);
+	if (degree != 0 && !(s->wall && image_grid(s, degree)))
+		return shcap_error(SHCAP_EINVAL, "image degree %d: not 0 or one of q, 2q, .. %d",
+		                   degree, s->img_max);
 	s->img_force = degree;
 	return 0;
 }
@@ -485,11 +511,12 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 }
 
 /* Values at all nt targets of the latitude: g_l = Σ_r Ta_r cos(π r l/P) + Tb_r sin(...),
- * r = 0..P, from the symmetries g_{nt−l} = C_l − S_l and r-parity for l ↔ P − l. */
+ * r = 0..rmax (<= P; the sine terms of r = 0, P vanish), from the symmetries
+ * g_{nt−l} = C_l − S_l and r-parity for l ↔ P − l. */
 static void transform(const shcap_stokes *s, vd *restrict C, const vd *restrict Ta,
-                      const vd *restrict Tb, vd *restrict V)
+                      const vd *restrict Tb, int rmax, vd *restrict V)
 {
-	const int P = s->P, P1 = P + 1, nt = s->nt;
+	const int P = s->P, P1 = P + 1, nt = s->nt, smax = rmax < P ? rmax : P - 1;
 	vd *restrict S = C + P1 * BV;
 
 	for (int l = 0; l <= s->L; l++) {
@@ -497,16 +524,20 @@ static void transform(const shcap_stokes *s, vd *restrict C, const vd *restrict 
 		vd ce[BV], co[BV], se[BV], so[BV];
 		for (int v = 0; v < BV; v++)
 			ce[v] = co[v] = se[v] = so[v] = splat(0);
-		for (int r = 0; r <= P; r += 2)
-			for (int v = 0; v < BV; v++) {
+		for (int r = 0; r <= rmax; r += 2)
+			for (int v = 0; v < BV; v++)
 				ce[v] += ct[r] * Ta[r * BV + v];
-				se[v] += st[r] * Tb[r * BV + v];
-			}
-		for (int r = 1; r <= P; r += 2)
-			for (int v = 0; v < BV; v++) {
+		for (int r = 1; r <= rmax; r += 2)
+			for (int v = 0; v < BV; v++)
 				co[v] += ct[r] * Ta[r * BV + v];
-				so[v] += st[r] * Tb[r * BV + v];
-			}
+		if (l > 0) {
+			for (int r = 2; r <= smax; r += 2)
+				for (int v = 0; v < BV; v++)
+					se[v] += st[r] * Tb[r * BV + v];
+			for (int r = 1; r <= smax; r += 2)
+				for (int v = 0; v < BV; v++)
+					so[v] += st[r] * Tb[r * BV + v];
+		}
 		for (int v = 0; v < BV; v++) {
 			C[(P - l) * BV + v] = ce[v] - co[v];
 			S[(P - l) * BV + v] = so[v] - se[v];
@@ -575,9 +606,10 @@ static void run_unit(const shcap_stokes *s, struct scratch *w, int unit)
 		for (size_t i = 0; i < nT; i++)
 			w->Ta[i] = w->Tb[i] = splat(0);
 		block_sums(s, w, g, nfam);
+		/* the position (fields 3..5) has orders m <= p only: Ta_P = 0 */
 		for (int i = 0; i < nfam * NF; i++)
 			transform(s, w->CS, w->Ta + (size_t)i * P1 * BV, w->Tb + (size_t)i * P1 * BV,
-			          w->V + (size_t)i * nt * BV);
+			          i % NF < 3 ? s->P : s->p, w->V + (size_t)i * nt * BV);
 		kernel_block(s, w->acc, w->V, ip, g + 4 * BV);
 		if (nfam == 4)
 			kernel_block(s, w->acc + 3 * nt * BV, w->V + 2 * NF * nt * BV, mirror, g + 4 * BV);
@@ -636,14 +668,14 @@ static void image_target(const double x0[3], const double *restrict X,
 		u[0] += a0[b], u[1] += a1[b], u[2] += a2[b];
 }
 
-/* Image part on the degree-deg grid (deg = q or 2q): positions and area-weighted loads
+/* Image part on the degree-deg grid (q, 2q, 4q): positions and area-weighted loads
  * at its nodes (padded to a multiple of NI with zero loads), then per target a plain
  * sum in NI fixed lanes. Written so that the compiler can vectorise the inline Blake
  * kernel over the lanes (GCC does when sqrt need not set errno, -fno-math-errno; not
  * under an omp simd pragma, whose private arrays defeat it). */
 static void image_part(shcap_stokes *s, int deg, const double *fdS)
 {
-	shcap_sht *sh = deg == s->q ? s->sq : s->s2;
+	shcap_sht *sh = image_grid(s, deg);
 	const size_t nn = shcap_sht_npoints(sh), np = s->np_p, ld = s->img_ld;
 	const size_t npad = (nn + NI - 1) / NI * NI;
 	const int nlon = shcap_sht_nlon(sh), nlat = shcap_sht_nlat(sh);
@@ -697,11 +729,15 @@ static int image_setup(shcap_stokes *s, const double *x_coef, int *deg)
 	if (!(hmin > 0))
 		return shcap_error(SHCAP_EINVAL, "surface not above the wall (lowest node at y = %g)",
 		                   hmin);
-	*deg = s->img_force ? s->img_force : hmin < IMAGE_KAPPA * M_PI * R / q ? 2 * q : q;
+	*deg = q;
+	while (*deg < s->img_max && hmin * *deg < IMAGE_XI * M_PI * R)
+		*deg *= 2;
+	if (s->img_force)
+		*deg = s->img_force;
 	if (*deg != q)
 		for (int d = 0; d < 3; d++) {
-			shcap_sht_resize(s->p, x_coef + d * ncp, 2 * q, s->cpad);
-			shcap_sht_synthesise(s->s2, s->cpad, s->ximg + d * s->img_ld);
+			shcap_sht_resize(s->p, x_coef + d * ncp, *deg, s->cpad);
+			shcap_sht_synthesise(image_grid(s, *deg), s->cpad, s->ximg + d * s->img_ld);
 		}
 	return 0;
 }

@@ -9,8 +9,8 @@
  * Free-space part: rotation method of Graham & Sloan on rotated Gauss-Legendre x uniform
  * grids of degree q (spectrally accurate), O(p q^4) per call by sharing the Legendre sums
  * of all targets of one latitude and of its mirror latitude. Image part: plain quadrature
- * on the degree-q grid, or on the degree-2q grid when the capsule is close to the wall
- * (rule in stokes.c, shcap_stokes_image_degree()).
+ * on the degree-q grid, or on the degree-2q or 4q grid when the capsule is close to the
+ * wall (rule in stokes.c; shcap_stokes_image_degree() tells which).
  *
  * Layouts (sht.h): coefficients component-major, 3 x (p+1)^2 for x, y, z; grid values
  * component-major, 3 x npoints, npoints(p) = (p+1)(2p+2), node (j, k) at [j*nlon + k].
@@ -40,11 +40,11 @@ int shcap_stokes_velocity(shcap_stokes *s, const double *x_coef, const double *f
                           double *u);
 
 /* Degree of the grid that the last call used for the image quadrature (0 without a
- * wall): q, or 2q when the capsule was close to the wall. For tests and diagnostics. */
+ * wall): q, or 2q or 4q when the capsule was close to the wall. For diagnostics. */
 int shcap_stokes_image_degree(const shcap_stokes *s);
 
-/* Force the image quadrature degree for later calls: 0 = the automatic rule, else q
- * or 2q (tests, accuracy studies). Returns 0, or SHCAP_EINVAL for another degree. */
+/* Force the image quadrature degree for later calls: 0 = the automatic rule, else q,
+ * 2q or 4q (tests, accuracy studies). Returns 0, or SHCAP_EINVAL for another degree. */
 int shcap_stokes_set_image_degree(shcap_stokes *s, int degree);
 
 #endif

@@ -241,18 +241,21 @@ static void test_rotation(int p, int q)
 }
 
 /* 3. A uniform normal load on a closed surface drives no flow (∫ G·n dS = 0 for x0 on
- * the surface): ellipsoid with semi-axes 1.2, 1, 0.8, p0 = 1. */
-static void test_normal(int p, int q, double tol)
+ * the surface), p0 = 1: ellipsoid with semi-axes 1.2, 1, 0.8 and the deformed sphere.
+ * Observed max |u|: ellipsoid 1.7e-13 (p = 8, q = 16), 1.6e-16 (p = 16, q = 32);
+ * deformed 2.8e-9 (p = 8, q = 16), 1.8e-15 (p = 16, q = 32). */
+static void test_normal(int p, int q, int deformed, double tol)
 {
-	const double p0 = 1;
+	const double p0 = 1, h = 0;
 	struct surf S;
 	double *u;
 
-	surf_init(&S, p, q, shape_ellipsoid, NULL);
+	surf_init(&S, p, q, deformed ? shape_deformed : shape_ellipsoid, &h);
 	surf_load(&S, load_normal, &p0);
 	u = velocity(&S, 0, 0);
-	ok_abs(maxabs(u, 3 * S.npp), 0, tol, "p=%d q=%d: uniform normal load on an ellipsoid "
-	       "(1.2, 1, 0.8) gives u = 0 (max |u|; u of a unit uniform load is 0.67)", p, q);
+	ok_abs(maxabs(u, 3 * S.npp), 0, tol, "p=%d q=%d: uniform normal load on %s gives u = 0 "
+	       "(max |u|; a unit uniform load gives 0.67)", p, q,
+	       deformed ? "the deformed sphere" : "an ellipsoid (1.2, 1, 0.8)");
 	free(u);
 	surf_free(&S);
 }
@@ -371,7 +374,7 @@ static void test_wall_far(int p, int q, double H)
 	surf_free(&S);
 }
 
-static void test_wall_direct(int p, int q, double H)
+static void test_wall_direct(int p, int q, double H, double rtol)
 {
 	const struct sphere sph = { 1, { 0.2, H, 0.1 } };
 	const double Oc[6] = { 0.3, -0.7, 0.5, 0.2, H, 0.1 };
@@ -383,87 +386,88 @@ static void test_wall_direct(int p, int q, double H)
 	uw = velocity(&S, 1, 0);
 	u0 = velocity(&S, 0, 0);
 	ud = malloc(3 * S.npp * sizeof *ud);
-	image_direct(&S, load_rotation, Oc, 96, ud);
+	image_direct(&S, load_rotation, Oc, 128, ud);
 	for (size_t i = 0; i < 3 * S.npp; i++)
 		uw[i] -= u0[i];
-	ok_abs(maxdiff(uw, ud, 3 * S.npp), 0, 1e-12 * maxabs(ud, 3 * S.npp) + 1e-15,
-	       "p=%d q=%d H=%g, rotation load: image part = direct sum on the degree-96 grid "
-	       "(max |diff|, max |u_img| = %.3g)", p, q, H, maxabs(ud, 3 * S.npp));
+	ok_abs(maxdiff(uw, ud, 3 * S.npp) / maxabs(ud, 3 * S.npp), 0, rtol,
+	       "p=%d q=%d, sphere at H=%g (h_min q/π = %.2f), rotation load: image part = "
+	       "direct sum on the degree-128 grid (relative max diff)", p, q, H,
+	       (H - 1) * q / M_PI);
 	free(uw), free(u0), free(ud);
 	surf_free(&S);
 }
 
-/* Error of the image part with degree q and 2q against a direct fine sum, deformed
- * capsule with lowest point at hmin (centre height found by trial). */
-static void image_errors(int p, int q, double hc, double *eq, double *e2q, int *rule,
-                         double *hmin)
+/* Error of the image part with degrees q, 2q, 4q and the automatic rule against a
+ * direct degree-8q sum, deformed capsule at centre height hc; its lowest point hmin
+ * on a fine grid. */
+static void image_errors(int p, int q, double hc, double err[4], int *rule, double *hmin)
 {
 	struct surf S;
-	double *uq, *u2, *u0, *ud, sc;
-	shcap_stokes *st;
+	double *u0, *ud, sc;
 
 	surf_init(&S, p, q, shape_deformed, &hc);
 	surf_load(&S, load_smooth, &hc);
-	*hmin = INFINITY;
-	{ /* lowest point on a fine grid */
-		struct surf F;
-		surf_init(&F, p, 4 * q, shape_deformed, &hc);
+	{
+		shcap_sht *f = shcap_sht_alloc(4 * q);
 		double *c = malloc(shcap_sht_ncoef(4 * q) * sizeof *c);
-		double *g = malloc(shcap_sht_npoints(F.sq) * sizeof *g);
+		double *g = malloc(shcap_sht_npoints(f) * sizeof *g);
 		shcap_sht_resize(p, S.xc + S.ncp, 4 * q, c);
-		shcap_sht_synthesise(F.sq, c, g);
-		for (size_t i = 0; i < shcap_sht_npoints(F.sq); i++)
+		shcap_sht_synthesise(f, c, g);
+		*hmin = INFINITY;
+		for (size_t i = 0; i < shcap_sht_npoints(f); i++)
 			*hmin = fmin(*hmin, g[i]);
 		free(c), free(g);
-		surf_free(&F);
+		shcap_sht_free(f);
 	}
-	uq = velocity(&S, 1, q);
-	u2 = velocity(&S, 1, 2 * q);
 	u0 = velocity(&S, 0, 0);
 	ud = malloc(3 * S.npp * sizeof *ud);
 	image_direct(&S, load_smooth, &hc, 8 * q, ud);
-	for (size_t i = 0; i < 3 * S.npp; i++)
-		uq[i] -= u0[i], u2[i] -= u0[i];
 	sc = maxabs(ud, 3 * S.npp);
-	*eq = maxdiff(uq, ud, 3 * S.npp) / sc;
-	*e2q = maxdiff(u2, ud, 3 * S.npp) / sc;
-	st = shcap_stokes_alloc(p, q, 1);
+	for (int i = 0; i < 4; i++) {
+		double *u = velocity(&S, 1, i < 3 ? q << i : 0);
+		for (size_t k = 0; k < 3 * S.npp; k++)
+			u[k] -= u0[k];
+		err[i] = maxdiff(u, ud, 3 * S.npp) / sc;
+		free(u);
+	}
+	shcap_stokes *st = shcap_stokes_alloc(p, q, 1);
 	shcap_stokes_velocity(st, S.xc, S.fdS, u0);
 	*rule = shcap_stokes_image_degree(st);
 	shcap_stokes_free(st);
-	free(uq), free(u2), free(u0), free(ud);
+	free(u0), free(ud);
 	surf_free(&S);
 }
 
 static void test_wall_upsampling(int p, int q)
 {
-	/* the deformed shape's lowest point is 1.0 below its centre height, within 1e-2 */
-	const double gaps[] = { 0.4, 0.2, 0.1, 0.05, 0.025 };
+	const double gaps[] = { 0.8, 0.4, 0.2, 0.1, 0.05 };
 	const int ng = sizeof gaps / sizeof *gaps;
-	int rules_ok = 1, better = 1;
+	int matters = 1, accurate = 1, far_q = 1;
 
-	printf("# p = %d, q = %d: image part, deformed capsule, relative error against a "
-	       "degree-%d direct sum\n", p, q, 8 * q);
-	printf("#  h_min   h_min q/(pi R)   degree q    degree 2q   rule\n");
+	printf("# p = %d, q = %d: image part of a deformed capsule (R = 1.15) near the wall,\n"
+	       "# relative error against a degree-%d direct sum, per image-grid degree\n",
+	       p, q, 8 * q);
+	printf("#  h_min  h_min q/(pi R)   q         2q        4q        rule (degree)\n");
 	for (int i = 0; i < ng; i++) {
-		double eq, e2q, hmin, hc = 0;
+		double e[4], hmin;
 		int rule;
-		/* find the centre height that puts the lowest point at gaps[i] */
-		image_errors(p, q, 1.0, &eq, &e2q, &rule, &hmin);
-		hc = 1.0 + gaps[i] - hmin;
-		image_errors(p, q, hc, &eq, &e2q, &rule, &hmin);
-		/* R of the deformed shape is about 1.15 */
-		printf("#  %.3f   %.2f             %.2e    %.2e    %d\n", hmin,
-		       hmin * q / (M_PI * 1.15), eq, e2q, rule);
-		if (hmin < 0.1 && !(e2q < eq / 10))
-			better = 0;
-		/* the rule: 2q below 1.5 π R/q (R ≈ 1.15 here), q above */
-		if ((rule == 2 * q) != (hmin < 1.5 * M_PI * 1.15 / q))
-			rules_ok = rules_ok && fabs(hmin - 1.5 * M_PI * 1.15 / q) < 0.05;
+		/* the centre height that puts the lowest point at gaps[i] */
+		image_errors(p, q, 1.0, e, &rule, &hmin);
+		image_errors(p, q, 1.0 + gaps[i] - hmin, e, &rule, &hmin);
+		printf("#  %.3f  %.2f             %.2e  %.2e  %.2e  %.2e (%d)\n", hmin,
+		       hmin * q / (M_PI * 1.15), e[0], e[1], e[2], e[3], rule);
+		if (rule > q && !(e[0] > 100 * e[3]))
+			matters = 0;
+		if (hmin > 0.09 && !(e[3] < 2e-9))
+			accurate = 0;
+		if (hmin > 0.7 && rule != q)
+			far_q = 0;
 	}
-	ok(better, "p=%d q=%d: for h_min < 0.1 the degree-2q image quadrature is at least 10x "
-	   "more accurate than degree q", p, q);
-	ok(rules_ok, "p=%d q=%d: the rule picks 2q exactly when h_min < 1.5 π R / q", p, q);
+	ok(matters, "p=%d q=%d: wherever the rule upsamples, the degree-q image quadrature is "
+	   "at least 100x less accurate", p, q);
+	ok(accurate, "p=%d q=%d: with the rule the image part is within 2e-9 (relative) of "
+	   "the direct sum down to h_min = 0.1", p, q);
+	ok(far_q, "p=%d q=%d: no upsampling at h_min = 0.8", p, q);
 }
 
 /* 6. Same result, to the bit, with 1 and 2 threads (deformed capsule near a wall). */
@@ -516,14 +520,19 @@ int main(void)
 	test_uniform(8, 16);
 	test_uniform(8, 8);
 	test_uniform(7, 14);
+	test_uniform(4, 16); /* orders m >= 2p+2 fold onto the target longitudes */
 	test_rotation(8, 16);
 	test_rotation(7, 11);
-	test_normal(8, 16, 1e-5);
-	test_normal(16, 32, 1e-8);
+	test_rotation(3, 20);
+	test_normal(8, 16, 0, 1e-11);
+	test_normal(16, 32, 0, 1e-13);
+	test_normal(8, 16, 1, 1e-8);
+	test_normal(16, 32, 1, 1e-12);
 	test_convergence(8);
 	test_wall_far(8, 16, 20);
-	test_wall_direct(8, 16, 1.5);
-	test_wall_direct(7, 14, 1.2);
+	test_wall_direct(8, 16, 1.5, 1e-8);
+	test_wall_direct(16, 32, 1.5, 1e-12);
+	test_wall_direct(7, 14, 1.2, 1e-8);
 	test_wall_upsampling(8, 16);
 	test_threads(8, 16);
 	test_errors();

@@ -1,0 +1,69 @@
+/* make bench: the paper's scene Ca = 0.15, Omega = 5/3, H = 2 over one period at p = 16
+ * (steps, evaluations, wall time; 5 periods extrapolated), and the stiff Ca = 0.005 in
+ * the same scene, for each time-stepping method worth comparing. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "capsule.h"
+#include "membrane.h"
+#include "sht.h"
+#include "stepper.h"
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void run(int p, double ca, int method, double tol)
+{
+	struct shcap_scene sc = { .ca = ca, .omega = 5.0 / 3, .wall = 1 };
+	size_t nc = shcap_sht_ncoef(p);
+	double *x = calloc(3 * nc, sizeof *x), s = sqrt(4 * M_PI / 3), T = 2 * M_PI / sc.omega;
+	double t = 0, h = 0, t0;
+
+	x[shcap_sht_index(1, 1)] = s;
+	x[nc + shcap_sht_index(1, -1)] = s;
+	x[nc] = 2 * sqrt(4 * M_PI);
+	x[2 * nc + shcap_sht_index(1, 0)] = s;
+	t0 = now();
+	shcap_capsule *cap = shcap_capsule_alloc(p, 2 * p, x, &sc);
+	shcap_stepper *st = shcap_stepper_alloc(cap, method, tol, NULL);
+	double setup = now() - t0;
+	int r = 0;
+	for (int k = 1; k <= 40 && !r; k++) /* outputs every T/40 as shcap-step does */
+		r = shcap_stepper_advance(st, &t, k * T / 40, x, &h, NULL);
+	double wall = now() - t0;
+	const struct shcap_stepper_stats *S = shcap_stepper_stats(st);
+	printf("%4d %7.3f %7s %8.0e %6ld %6ld %7ld %9.2f %9.2f %8.1f %s\n", p, ca,
+	       shcap_method_name(method), tol, S->steps, S->rejected, S->rhs_evals, setup, wall,
+	       setup + 5 * (wall - setup), r ? "stopped" : "");
+	shcap_stepper_free(st);
+	shcap_capsule_free(cap);
+	free(x);
+}
+
+int main(void)
+{
+	int threads = 1;
+#ifdef _OPENMP
+	threads = omp_get_max_threads();
+#endif
+	printf("# scene: Ca, Omega = 5/3, H = 2 (wall), one period, outputs every T/40, "
+	       "%d threads\n", threads);
+	printf("%4s %7s %7s %8s %6s %6s %7s %9s %9s %8s\n", "p", "Ca", "method", "tol", "steps",
+	       "rej", "evals", "setup_s", "wall_s", "5T_s");
+	run(16, 0.15, SHCAP_METHOD_IMEX4, 1e-5);
+	run(16, 0.15, SHCAP_METHOD_RKF45, 1e-5);
+	run(16, 0.005, SHCAP_METHOD_IMEX4, 1e-5);
+	run(16, 0.005, SHCAP_METHOD_IMEX3, 1e-5);
+	return 0;
+}
