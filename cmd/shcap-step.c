@@ -23,7 +23,8 @@ static const char usage[] =
 	"usage: shcap-step [-hqV] --ca CA [--omega W] [--no-wall]\n"
 	"                  [--law neo-hookean|skalak] [--skalak-c C]\n"
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
-	"                  [--method NAME] [--threads N] [--resume] [-o file] [file]\n";
+	"                  [--method NAME] [--threads N] [--max-volume-drift E]\n"
+	"                  [--max-top-energy E] [--resume] [-o file] [file]\n";
 
 static const char help[] =
 	"Step the capsule of a mesh file (or standard input) through an oscillating shear\n"
@@ -211,6 +212,9 @@ static shcap_h5 *open_files(const struct options *o, int argc, char **argv, shca
 	}
 	if ((st = shcap_mesh_read(in ? in : out, mesh)))
 		tool_die(st, in ? shcap_h5_name(in) : o->out, NULL);
+	/* refuse a mismatched resume before the history records it */
+	if (!in && (st = shcap_run_check_resume(out, &o->par)))
+		tool_die(st, o->out, NULL);
 	if (in && (st = shcap_h5_copy(in, "/mesh", out)))
 		tool_die(st, shcap_h5_name(out), NULL);
 	if ((st = shcap_h5_stamp(out, in, argc, argv)))

@@ -106,6 +106,8 @@ _Noreturn void tool_getopt_error(int c, char **argv)
 	/* glibc: optopt is 0 for an unknown long option; a long option lacking its
 	 * argument is the last word read; a short one is named by optopt (it may sit in a
 	 * cluster such as -qx, where the last word read is not it) */
+	if (c == '?' && optopt != 0 && arg[0] == '-' && arg[1] == '-' && arg[n] == '=')
+		tool_usage("option %.*s takes no argument", n, arg);
 	if (c == '?' && optopt == 0)
 		tool_usage("unknown or ambiguous option %.*s", n, arg);
 	if (c == '?')

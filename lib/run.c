@@ -105,7 +105,7 @@ static int state_create(shcap_h5 *f, size_t ncoef)
 
 	if ((st = shcap_h5_mkgroup(f, "/state")) ||
 	    (st = shcap_h5_series_create(f, "/state/x", 2, dims, "a")) ||
-	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, "a gamma_max")) ||
+	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, SHCAP_U_VELOCITY)) ||
 	    (st = shcap_h5_series_create(f, "/state/h", 0, NULL, "1/gamma_max")) ||
 	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
 	    (st = shcap_h5_set_int(f, "/state", "complete", 0, NULL)))
@@ -145,6 +145,16 @@ static int state_realign(shcap_h5 *f, size_t *n)
 	if (!st && *n == 0)
 		st = shcap_error(SHCAP_EFORMAT, "no state to resume from");
 	return st;
+}
+
+static int same_scene(const struct shcap_run_params *a, const struct shcap_run_params *b);
+
+int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par)
+{
+	struct shcap_run_params stored;
+	int st = shcap_scene_read(f, &stored);
+
+	return st ? st : same_scene(par, &stored);
 }
 
 static int same_scene(const struct shcap_run_params *a, const struct shcap_run_params *b)
@@ -221,6 +231,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 {
 	size_t nc = mesh->ncoef, n = 0, k;
 	double *x = malloc(6 * nc * sizeof *x), *u = x + 3 * nc, t = 0, h = 0, t0 = now();
+	double t_stored = 0;
 	shcap_capsule *cap = NULL;
 	shcap_stepper *stp = NULL;
 	int st;
@@ -244,9 +255,13 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 	shcap_stepper_set_volume0(stp, shcap_capsule_volume(cap, mesh->x0));
 	if ((st = start(f, mesh, par, resume, cap, &t, x, u, &h, &n)))
 		goto done;
+	t_stored = t;
 	/* outputs at k dt_out (computed, not accumulated) and at t_end */
 	for (k = n; !st; k++) {
-		double t1 = fmin(k * par->dt_out, par->t_end);
+		double t1 = k * par->dt_out;
+		/* an output within rounding of the end is the end (3 x 0.3 < 0.9) */
+		if (t1 > par->t_end - 1e-9 * par->dt_out)
+			t1 = par->t_end;
 		if (t >= par->t_end)
 			break;
 		if (t1 <= t)
@@ -258,11 +273,12 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 		    (st = state_append(f, nc, t, x, u, h)))
 			break;
 		n++;
+		t_stored = t;
 	}
 done:
 	report->stats = stp ? *shcap_stepper_stats(stp) : report->stats;
 	report->wall_seconds = now() - t0;
-	report->t = t;
+	report->t = t_stored;
 	report->outputs = n;
 	if (!st)
 		snprintf(status, sizeof status, "complete");

@@ -32,6 +32,10 @@ int shcap_state_count(shcap_h5 *f, size_t *n);
 int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
                      double *h);
 
+/* For --resume: 0 when f's /scene agrees with par (physics, method, tolerance, output
+ * interval; t_end may differ), else a status saying what differs. */
+int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par);
+
 struct shcap_run_report {
 	struct shcap_stepper_stats stats;
 	double wall_seconds;

@@ -1,4 +1,5 @@
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -20,7 +21,8 @@ struct shcap_stepper {
 	struct shcap_stepper_limits lim;
 	struct shcap_stepper_stats stats;
 	long evals0;              /* capsule evaluations before this stepper */
-	int rhs_status;           /* status of a failed right-hand side */
+	int rhs_status;           /* status of the last right-hand side */
+	char rhs_msg[256];        /* and its message when it failed */
 	gsl_odeiv2_system sys;
 	gsl_odeiv2_step *step;
 	gsl_odeiv2_control *ctl;
@@ -51,7 +53,9 @@ static int gsl_rhs(double t, const double y[], double dydt[], void *params)
 	shcap_stepper *st = params;
 
 	st->rhs_status = shcap_capsule_velocity(st->cap, t, y, dydt);
-	return st->rhs_status ? GSL_EBADFUNC : GSL_SUCCESS;
+	if (st->rhs_status) /* remember why: GSL retries the step with half the size */
+		snprintf(st->rhs_msg, sizeof st->rhs_msg, "%s", shcap_errmsg());
+	return st->rhs_status ? GSL_FAILURE : GSL_SUCCESS;
 }
 
 static int alloc_gsl(shcap_stepper *st)
@@ -199,16 +203,11 @@ static int advance_gsl(shcap_stepper *st, double *t, double t1, double *x, doubl
 		memcpy(st->save, x, st->n * sizeof *x);
 		s = gsl_odeiv2_evolve_apply(st->evo, st->ctl, st->step, &st->sys, t, t1, h, x);
 		st->stats.rejected += st->evo->failed_steps - failed;
-		if (s == GSL_EBADFUNC) {
-			memcpy(x, st->save, st->n * sizeof *x);
-			*t = t_old;
-			return st->rhs_status;
-		}
 		if (s) {
 			memcpy(x, st->save, st->n * sizeof *x);
 			*t = t_old;
-			return shcap_error(SHCAP_EUNSTABLE, "step failed at t = %.6g: %s", t_old,
-			                   gsl_strerror(s));
+			return shcap_error(SHCAP_EUNSTABLE, "unstable at t = %.6g: %s", t_old,
+			                   st->rhs_status ? st->rhs_msg : gsl_strerror(s));
 		}
 		r = check_step(st, t_old, t, x, *t - t_old);
 		if (*t >= t1) /* the last step was clipped to land on t1: keep the pace */
@@ -293,11 +292,15 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 		if (!have_k0) {
 			if ((s = shcap_rotation_of(st->p, x, R)) ||
 			    (s = shcap_capsule_velocity(st->cap, *t, x, st->k0)))
-				return s;
+				return shcap_error(SHCAP_EUNSTABLE, "unstable at t = %.6g: %s", *t,
+				                   shcap_errmsg());
 			have_k0 = 1;
 		}
-		if ((s = imex_step(st, *t, dt, R, x, &err)))
-			return s;
+		if ((s = imex_step(st, *t, dt, R, x, &err))) {
+			/* a trial state the right-hand side cannot take: a rejected step */
+			snprintf(st->rhs_msg, sizeof st->rhs_msg, "%s", shcap_errmsg());
+			err = INFINITY;
+		}
 		fac = err > 0 ? 0.9 * pow(st->tol / err, 1.0 / st->order) : 4;
 		fac = fmin(4, fmax(0.2, fac));
 		if (!(err <= st->tol)) {
@@ -305,8 +308,9 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 			*h = dt * fac;
 			if (*h < st->lim.min_step)
 				return shcap_error(SHCAP_EUNSTABLE,
-				                   "unstable at t = %.6g: step %.3g below its bound %.3g",
-				                   *t, *h, st->lim.min_step);
+				                   "unstable at t = %.6g: step %.3g below its bound %.3g%s%s",
+				                   *t, *h, st->lim.min_step, s ? ": " : "",
+				                   s ? st->rhs_msg : "");
 			continue;
 		}
 		double t_old = *t;

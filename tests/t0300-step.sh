@@ -82,7 +82,7 @@ else nok "--t-end 0.25 --dt-out 0.1: times 0, 0.1, 0.2, 0.25" "$(nums r25.h5 /st
 if "$step" -q --threads 1 --ca 0.2 --t-end 0.9 --dt-out 0.3 -o r9.h5 m.h5 2>err.txt &&
    [ "$(nums r9.h5 /state/t | wc -l)" -eq 4 ]; then
 	ok "--t-end 0.9 --dt-out 0.3: 4 states, no spurious last step of one ulp"
-else nok "--t-end 0.9 --dt-out 0.3: 4 states, no spurious last step of one ulp # TODO lib/run.c outputs at fl(3*0.3) < 0.9, then a 1e-16 step trips min_step" \
+else nok "--t-end 0.9 --dt-out 0.3: 4 states, no spurious last step of one ulp" \
 	"$(head -c 300 err.txt)"; fi
 if h5dump -g /state r.h5 | grep -qi 'nan\|inf[^o]'; then nok "no non-finite value in /state"
 else ok "no non-finite value in /state"; fi
@@ -116,7 +116,7 @@ for kv in t=1/gamma_max x=a u=a*gamma_max h=1/gamma_max; do
 	[ "$v" = "${kv#*=}" ] || bad="$bad ${kv%%=*}='$v'"
 done
 if [ -z "$bad" ]; then ok "/state datasets carry the units strings of shcap(5)"
-else nok "/state datasets carry the units strings of shcap(5) # TODO lib/run.c writes 'a gamma_max' for /state/u" "wrong:$bad"; fi
+else nok "/state datasets carry the units strings of shcap(5)" "wrong:$bad"; fi
 for g in scene run state; do
 	attrs=$(h5dump -A -g /$g r.h5 | sed -n 's/^   ATTRIBUTE "\([a-z_]*\)".*/\1/p' |
 		sed 's/_units$//' | sort -u)

@@ -152,7 +152,7 @@ else nok "--resume with another Ca: exit 1, parameters differ, states kept" "exi
 hist() { h5dump -a /history "$1" | sed -n '/(0):/,/"$/p'; }
 hist keep.partial > h1.txt; hist INT.h5.partial > h2.txt
 if cmp -s h1.txt h2.txt; then ok "the refused --resume leaves the partial's history alone"
-else nok "the refused --resume leaves the partial's history alone # TODO cmd/shcap-step.c stamps history before the scene is checked" \
+else nok "the refused --resume leaves the partial's history alone" \
 	"$(diff h1.txt h2.txt | grep '^>' | head -3)"; fi
 "$step" -q $SCENE --resume -o none.h5 2>err.txt
 rc=$?

@@ -37,7 +37,7 @@ usage() {
 	   [ ! -e out.h5 ] && [ ! -e out.h5.partial ]; then
 		ok "usage error $*: exit 2, '$l1'"
 	else
-		nok "usage error $*: exit 2, one line naming '$word'${todo:-}" "exit $rc" "$(cat stderr.txt)"
+		nok "usage error $*: exit 2, one line naming '$word'" "exit $rc" "$(cat stderr.txt)"
 	fi
 }
 
@@ -75,10 +75,8 @@ usage "unknown or ambiguous option --frobnicate" --ca 0.1 --frobnicate m.h5
 usage "unknown option -x" --ca 0.1 -x m.h5
 usage "unknown option -x" --ca 0.1 -qx m.h5
 usage "unexpected argument 'extra'" --ca 0.1 m.h5 extra
-todo=" # TODO cmd/tool.c tool_getopt_error prints optopt as a character for a long option given an argument"
 usage "--no-wall" --ca 0.1 --no-wall=1 m.h5
 usage "--resume" --ca 0.1 --resume=yes m.h5
-todo=
 
 # --resume without any -o: the same, checked apart (usage() always passes -o)
 "$step" --ca 0.1 --resume m.h5 </dev/null >stdout.txt 2>stderr.txt
@@ -188,7 +186,7 @@ rm -f b.h5 b.h5.partial
 rc=$?
 if [ $rc -eq 0 ] || { [ $rc -eq 3 ] && [ "$(states b.h5.partial)" -ge 1 ] && [ ! -e b.h5 ]; }; then
 	ok "a blow-up inside a step is rejected or stops as an instability (exit $rc)"
-else nok "a blow-up inside a step is rejected or stops as an instability, states kept # TODO lib/stepper.c: a failed right-hand side ends the run with exit 1 and removes OUT.partial" \
+else nok "a blow-up inside a step is rejected or stops as an instability, states kept" \
 	"exit $rc" "$(cat stderr.txt)" "$(ls b.h5* 2>/dev/null)"; fi
 
 echo "1..$n"
