@@ -13,6 +13,7 @@
 #include "membrane.h"
 #include "mesh.h"
 #include "moments.h"
+#include "run.h"
 #include "status.h"
 #include "tool.h"
 
@@ -86,8 +87,7 @@ static const struct quantity {
 struct input {
 	shcap_mesh *mesh;
 	int scene, state, has_u;  /* /scene present; /state present; /state/u present */
-	double ca, omega, skalak_c;
-	int law;
+	struct shcap_run_params par; /* from /scene */
 	size_t nt;
 };
 
@@ -117,33 +117,14 @@ static void parse(int argc, char **argv, int *tsv, int *keep, const char **out,
 		*out = "-";
 }
 
+/* The scene gives the membrane law (for the load) and Ca, Omega; a bare mesh has none. */
 static void read_scene(shcap_h5 *f, struct input *in)
 {
-	const char *file = shcap_h5_name(f);
-	char *law = NULL;
 	int st;
 
 	in->scene = shcap_h5_has(f, "/scene");
-	if (!in->scene)
-		return;
-	if ((st = shcap_h5_get_double(f, "/scene", "ca", &in->ca)) ||
-	    (st = shcap_h5_get_double(f, "/scene", "omega", &in->omega)) ||
-	    (st = shcap_h5_get_string(f, "/scene", "law", &law)))
-		tool_die(st, file, "/scene: %s", shcap_errmsg());
-	if (!(in->ca > 0) || !isfinite(in->ca) || !(in->omega >= 0) || !isfinite(in->omega))
-		tool_die(SHCAP_EFORMAT, file, "/scene: ca = %g, omega = %g out of range", in->ca,
-		         in->omega);
-	in->skalak_c = 0;
-	if (!strcmp(law, "neo-hookean")) {
-		in->law = SHCAP_LAW_NEOHOOKEAN;
-	} else if (!strcmp(law, "skalak")) {
-		in->law = SHCAP_LAW_SKALAK;
-		if ((st = shcap_h5_get_double(f, "/scene", "skalak_c", &in->skalak_c)))
-			tool_die(st, file, "/scene: %s", shcap_errmsg());
-	} else {
-		tool_die(SHCAP_EFORMAT, file, "/scene: unknown membrane law '%s'", law);
-	}
-	free(law);
+	if (in->scene && (st = shcap_scene_read(f, &in->par)))
+		tool_die(st, shcap_h5_name(f), NULL);
 }
 
 /* /state/NAME must be [nt][3][ncoef] */
@@ -207,7 +188,8 @@ static void measure(shcap_h5 *f, const struct input *in, struct shcap_moments *r
 			tool_die(SHCAP_ENOMEM, NULL, NULL);
 		if (!in->scene)
 			continue;
-		w[i].membrane = shcap_membrane_alloc(m->p, m->q, m->ref, in->law, in->skalak_c);
+		w[i].membrane = shcap_membrane_alloc(m->p, m->q, m->ref, in->par.scene.law,
+		                                      in->par.scene.skalak_c);
 		w[i].f = malloc(3 * shcap_membrane_npoints(w[i].membrane) * sizeof(double));
 		if (!w[i].membrane || !w[i].f)
 			tool_die(SHCAP_ENOMEM, NULL, NULL);
@@ -229,7 +211,7 @@ static void measure(shcap_h5 *f, const struct input *in, struct shcap_moments *r
 #pragma omp parallel for schedule(dynamic)
 		for (size_t k = 0; k < n; k++) {
 			struct worker *me = &w[omp_get_thread_num()];
-			double gamma = in->scene && in->omega > 0 ? cos(in->omega * t[k]) : 1.0;
+			double gamma = in->scene ? shcap_scene_shear(&in->par.scene, t[k]) : 1.0;
 			int st = 0, stop;
 #pragma omp atomic read
 			stop = failed;
@@ -238,7 +220,7 @@ static void measure(shcap_h5 *f, const struct input *in, struct shcap_moments *r
 			if (in->scene)
 				st = shcap_membrane_load(me->membrane, x + k * nc, me->f, NULL);
 			if (!st)
-				st = shcap_moments_eval(me->moments, t[k], gamma, in->scene ? in->ca : 0,
+				st = shcap_moments_eval(me->moments, t[k], gamma, in->scene ? in->par.scene.ca : 0,
 				                        x + k * nc, in->has_u ? u + k * nc : NULL,
 				                        in->scene ? me->f : NULL, &res[i0 + k]);
 			if (st)
@@ -305,9 +287,9 @@ static void write_output(const char *out, shcap_h5 *src, const struct input *in,
 	if (!st)
 		st = shcap_h5_set_string(g, "/moments", "source", in->state ? "state" : "mesh");
 	if (!st && in->scene)
-		st = shcap_h5_set_double(g, "/moments", "ca", in->ca, "1");
+		st = shcap_h5_set_double(g, "/moments", "ca", in->par.scene.ca, "1");
 	if (!st && in->scene)
-		st = shcap_h5_set_double(g, "/moments", "omega", in->omega, "1");
+		st = shcap_h5_set_double(g, "/moments", "omega", in->par.scene.omega, "1");
 	if (!st)
 		st = shcap_h5_stamp(g, src, argc, argv);
 	if (st)

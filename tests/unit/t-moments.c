@@ -12,8 +12,10 @@
 #include <gsl/gsl_sf_ellint.h>
 
 #include "h5io.h"
+#include "membrane.h"
 #include "mesh.h"
 #include "moments.h"
+#include "run.h"
 #include "sht.h"
 #include "status.h"
 #include "tap.h"
@@ -416,13 +418,11 @@ static int write_run(const char *meshfile, const char *out)
 		st = SHCAP_ENOMEM;
 		goto done;
 	}
-	if ((st = shcap_h5_mkgroup(f, "/scene")) ||
-	    (st = shcap_h5_set_double(f, "/scene", "ca", 0.15, "1")) ||
-	    (st = shcap_h5_set_double(f, "/scene", "omega", 0, "1")) ||
-	    (st = shcap_h5_set_int(f, "/scene", "wall", 1, NULL)) ||
-	    (st = shcap_h5_set_string(f, "/scene", "law", "neo-hookean")) ||
-	    (st = shcap_h5_set_double(f, "/scene", "skalak_c", 0, "1")) ||
-	    (st = shcap_h5_set_double(f, "/scene", "height", m->height, "a")) ||
+	struct shcap_run_params par = {
+		.scene = { .ca = 0.15, .omega = 0, .wall = 1, .law = SHCAP_LAW_NEOHOOKEAN },
+		.height = m->height, .t_end = 2, .dt_out = 0.5, .tol = 1e-5,
+		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 } };
+	if ((st = shcap_scene_write(f, &par)) ||
 	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
 	    (st = shcap_h5_series_create(f, "/state/x", 2, row, "a")) ||
 	    (st = shcap_h5_series_create(f, "/state/u", 2, row, "a*gamma_max")))
