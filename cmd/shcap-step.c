@@ -100,6 +100,9 @@ static void parse_choice(int c, struct options *o)
 	}
 }
 
+#define T_END_MAX 1e7     /* the largest --t-end, also for one derived from --periods */
+#define OUTPUTS_MAX 1e6   /* states a run may store: 14 GB at p = 16 */
+
 /* Derived defaults and consistency, before any work starts. */
 static void finish_options(struct options *o)
 {
@@ -118,6 +121,15 @@ static void finish_options(struct options *o)
 		p->t_end = T > 0 ? 5 * T : 10;
 	if (!(p->dt_out > 0))
 		p->dt_out = T > 0 ? T / 40 : 0.1;
+	/* derived from a tiny --omega, the end and the outputs escape their options' ranges */
+	if (!(p->t_end <= T_END_MAX))
+		tool_usage("%g periods at --omega %g end at t = %g, beyond %g (the largest "
+		           "--t-end)", o->periods > 0 ? o->periods : 5, p->scene.omega, p->t_end,
+		           T_END_MAX);
+	if (!(p->t_end / p->dt_out <= OUTPUTS_MAX))
+		tool_usage("--dt-out %g up to t = %g would store %.3g states, more than %g "
+		           "(give a larger --dt-out)", p->dt_out, p->t_end, p->t_end / p->dt_out,
+		           OUTPUTS_MAX);
 	if (o->resume && (!o->out || !strcmp(o->out, "-")))
 		tool_usage("--resume needs -o FILE (it continues FILE.partial)");
 	if (!o->out)
@@ -136,7 +148,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_NO_WALL: p->scene.wall = 0; break;
 		case OPT_LAW: case OPT_METHOD: parse_choice(c, o); break;
 		case OPT_SKALAK_C: tool_parse_double("--skalak-c", optarg, -0.499, 1e4, &p->scene.skalak_c); break;
-		case OPT_T_END: tool_parse_double("--t-end", optarg, 1e-9, 1e7, &p->t_end); break;
+		case OPT_T_END: tool_parse_double("--t-end", optarg, 1e-9, T_END_MAX, &p->t_end); break;
 		case OPT_PERIODS: tool_parse_double("--periods", optarg, 1e-6, 1e6, &o->periods); break;
 		case OPT_DT_OUT: tool_parse_double("--dt-out", optarg, 1e-9, 1e7, &p->dt_out); break;
 		case OPT_TOL: tool_parse_double("--tol", optarg, 1e-14, 0.1, &p->tol); break;

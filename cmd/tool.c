@@ -31,12 +31,14 @@ static void on_exit_check(void)
 	 * itself (shcap_h5_close_keep); HDF5's own exit handler closes what is left, as
 	 * OUT.partial, never as OUT. */
 	if (fflush(stdout) != 0 || ferror(stdout)) {
-		fprintf(stderr, "%s: write error: %s\n", tool_name, strerror(errno));
+		fprintf(stderr, "%s: standard output: write error: %s\n", tool_name,
+		        strerror(errno));
 		_exit(TOOL_EXIT_FAIL);
 	}
 	/* EBADF: stdout was closed by the caller and nothing was written to it */
 	if (fclose(stdout) != 0 && errno != EBADF) {
-		fprintf(stderr, "%s: write error: %s\n", tool_name, strerror(errno));
+		fprintf(stderr, "%s: standard output: write error: %s\n", tool_name,
+		        strerror(errno));
 		_exit(TOOL_EXIT_FAIL);
 	}
 }
@@ -127,9 +129,46 @@ int tool_exit_status(int status)
 	return TOOL_EXIT_FAIL;
 }
 
+/* 1 when HDF5 holds a file open for writing other than fid (a partial file reopened
+ * by shcap-step --resume, which its exit handler must still close and flush). */
+static int other_writers(hid_t fid)
+{
+	ssize_t n = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE), i, m;
+	hid_t *ids;
+	unsigned intent;
+	int found = 0;
+
+	if (n <= 0)
+		return 0;
+	if (!(ids = malloc(n * sizeof *ids)))
+		return 1;
+	m = H5Fget_obj_ids(H5F_OBJ_ALL, H5F_OBJ_FILE, (size_t)n, ids);
+	for (i = 0; i < m && !found; i++)
+		if (ids[i] != fid && H5Fget_intent(ids[i], &intent) >= 0 && (intent & H5F_ACC_RDWR))
+			found = 1;
+	free(ids);
+	return found;
+}
+
+/* Leave after a fatal error. HDF5 1.10 crashes (SIGSEGV) in its exit-time teardown
+ * once a flush or close of a file has failed, as it does on a full disk; the output has
+ * been discarded and inputs are read-only, so when no other file is open for writing
+ * the process leaves without that teardown (_exit), after flushing stdio. */
+static int closing_failed; /* set by tool_commit, tool_keep: a close just failed */
+
+static _Noreturn void die_exit(int code, int keep_hdf5)
+{
+	if (keep_hdf5 && !closing_failed)
+		exit(code);
+	fflush(stdout);
+	fflush(stderr);
+	_exit(code);
+}
+
 _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 {
 	va_list ap;
+	int writers;
 
 	fprintf(stderr, "%s: ", tool_name);
 	if (file)
@@ -142,12 +181,13 @@ _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 		fputs(*shcap_errmsg() ? shcap_errmsg() : shcap_strerror(status), stderr);
 	}
 	fputc('\n', stderr);
+	writers = !closing_failed && other_writers(output ? shcap_h5_id(output) : -1);
 	if (output) {
 		output_tmp[0] = 0;
 		shcap_h5_abort(output);
 		output = NULL;
 	}
-	exit(status ? tool_exit_status(status) : TOOL_EXIT_FAIL);
+	die_exit(status ? tool_exit_status(status) : TOOL_EXIT_FAIL, writers);
 }
 
 void tool_note(const char *fmt, ...)
@@ -234,8 +274,10 @@ void tool_keep(shcap_h5 *f)
 		output = NULL;
 		output_tmp[0] = 0;
 	}
-	if ((st = shcap_h5_close_keep(f)))
+	if ((st = shcap_h5_close_keep(f))) {
+		closing_failed = 1;
 		tool_die(st, name, NULL);
+	}
 }
 
 void tool_commit(shcap_h5 *f)
@@ -248,6 +290,8 @@ void tool_commit(shcap_h5 *f)
 		output = NULL;
 		output_tmp[0] = 0;
 	}
-	if ((st = shcap_h5_commit(f)))
+	if ((st = shcap_h5_commit(f))) {
+		closing_failed = 1;
 		tool_die(st, name, NULL);
+	}
 }

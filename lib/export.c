@@ -330,6 +330,19 @@ static int write_ints(shcap_h5 *f, const char *path, int rank, const size_t *dim
 enum { SHEAR_NX = 11, SHEAR_NY = 4, SHEAR_NZ = 5 };
 #define MARGIN 1.0 /* space around the capsule's path on the wall and shear grids, a */
 
+/* Shortest decimal text that reads back as v exactly. */
+static void print_exact(FILE *out, double v)
+{
+	char buf[32];
+
+	for (int prec = 6; prec <= 17; prec++) {
+		snprintf(buf, sizeof buf, "%.*g", prec, v);
+		if (strtod(buf, NULL) == v)
+			break;
+	}
+	fputs(buf, out);
+}
+
 struct exported {
 	size_t state;
 	double t, gamma;
@@ -388,9 +401,11 @@ static void write_xdmf(FILE *out, const shcap_export *e, const struct shcap_expo
 		char g[64];
 		snprintf(g, sizeof g, "/surface/%06zu", ex[i].state);
 		fprintf(out, "      <Grid Name=\"capsule %06zu\" GridType=\"Uniform\">\n"
-		        "        <Time Value=\"%.17g\"/>\n"
+		        "        <Time Value=\"", ex[i].state);
+		print_exact(out, ex[i].t);
+		fprintf(out, "\"/>\n"
 		        "        <Topology TopologyType=\"Mixed\" NumberOfElements=\"%zu\">\n",
-		        ex[i].state, ex[i].t, e->ncells);
+		        e->ncells);
 		d1[0] = e->ntopo;
 		data_item(out, "          ", ref, "/surface/topology", 1, d1, 1);
 		fputs("        </Topology>\n"
@@ -410,27 +425,40 @@ static void write_xdmf(FILE *out, const shcap_export *e, const struct shcap_expo
 		fputs("      </Grid>\n", out);
 	}
 	fputs("    </Grid>\n", out);
-	if (in->par.scene.wall) {
-		fputs("    <Grid Name=\"wall\" GridType=\"Uniform\">\n"
-		      "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"1\">\n", out);
+	/* The wall does not move, but ParaView's Xdmf3 reader drops a grid without a time
+	 * beside temporal ones: the same rectangle at every time. */
+	if (in->par.scene.wall)
+		fputs("    <Grid Name=\"wall\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
+		      out);
+	for (size_t i = 0; i < nex && in->par.scene.wall; i++) {
+		fprintf(out, "      <Grid Name=\"wall %06zu\" GridType=\"Uniform\">\n"
+		        "        <Time Value=\"", ex[i].state);
+		print_exact(out, ex[i].t);
+		fputs("\"/>\n"
+		      "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"1\">\n",
+		      out);
 		d2[0] = 1, d2[1] = 4;
-		data_item(out, "        ", ref, "/wall/topology", 2, d2, 1);
-		fputs("      </Topology>\n"
-		      "      <Geometry GeometryType=\"XYZ\">\n", out);
+		data_item(out, "          ", ref, "/wall/topology", 2, d2, 1);
+		fputs("        </Topology>\n"
+		      "        <Geometry GeometryType=\"XYZ\">\n", out);
 		d2[0] = 4, d2[1] = 3;
-		data_item(out, "        ", ref, "/wall/position", 2, d2, 0);
-		fputs("      </Geometry>\n"
-		      "    </Grid>\n", out);
+		data_item(out, "          ", ref, "/wall/position", 2, d2, 0);
+		fputs("        </Geometry>\n"
+		      "      </Grid>\n", out);
 	}
+	if (in->par.scene.wall)
+		fputs("    </Grid>\n", out);
 	fputs("    <Grid Name=\"shear\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
 	      out);
 	for (size_t i = 0; i < nex; i++) {
 		char path[64];
 		fprintf(out, "      <Grid Name=\"shear %06zu\" GridType=\"Uniform\">\n"
-		        "        <Time Value=\"%.17g\"/>\n"
+		        "        <Time Value=\"", ex[i].state);
+		print_exact(out, ex[i].t);
+		fprintf(out, "\"/>\n"
 		        "        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"%d %d %d\"/>\n"
 		        "        <Geometry GeometryType=\"VXVYVZ\">\n",
-		        ex[i].state, ex[i].t, SHEAR_NZ, SHEAR_NY, SHEAR_NX);
+		        SHEAR_NZ, SHEAR_NY, SHEAR_NX);
 		d1[0] = SHEAR_NX;
 		data_item(out, "          ", ref, "/shear/x", 1, d1, 0);
 		d1[0] = SHEAR_NY;

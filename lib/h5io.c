@@ -38,10 +38,28 @@ static void quiet(void)
 	H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
 }
 
+/* The innermost description, on one line; but a file driver's report of a failed
+ * system call anywhere on the stack wins (after a full disk the innermost entry can be
+ * an aftermath such as "slist already enabled?"). The drivers' text ("file write
+ * failed: time = <date, with a newline>, filename = ..., errno = 28, error message =
+ * ..., buf = ...") is cut down to what failed and why: "file write failed: No space
+ * left on device". data: char[160], of which the first byte says whether an errno
+ * report was taken. */
 static herr_t innermost(unsigned n, const H5E_error2_t *e, void *data)
 {
-	if (n == 0 && e->desc)
-		snprintf(data, 160, "%s", e->desc);
+	char *d = data, *c;
+	const char *p;
+	int err;
+
+	if (!e->desc || d[0] == 'E')
+		return 0;
+	if ((p = strstr(e->desc, "errno = ")) && sscanf(p, "errno = %d", &err) == 1 && err > 0)
+		snprintf(d, 160, "E%.*s: %s", (int)strcspn(e->desc, ":,"), e->desc, strerror(err));
+	else if (n == 0)
+		snprintf(d, 160, "-%s", e->desc);
+	for (c = d; *c; c++)
+		if (*c == '\n' || *c == '\t')
+			*c = ' ';
 	return 0;
 }
 
@@ -59,7 +77,7 @@ static int h5error(int status, const char *fmt, ...)
 	va_end(ap);
 	H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost, detail);
 	if (detail[0])
-		return shcap_error(status, "%s (HDF5: %s)", msg, detail);
+		return shcap_error(status, "%s (HDF5: %s)", msg, detail + 1);
 	return shcap_error(status, "%s", msg);
 }
 

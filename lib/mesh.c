@@ -376,6 +376,31 @@ static int read_doubles(shcap_h5 *f, const char *path, int rank, const size_t *d
 	return st ? st : finite(path, v, n);
 }
 
+/* The initial surface itself (not only its stated height) must lie in the fluid y > 0:
+ * its y on the grid of degree p. */
+static int above_wall(const shcap_mesh *m)
+{
+	shcap_sht *sht = shcap_sht_alloc(m->p);
+	double *y = sht ? malloc(shcap_sht_npoints(sht) * sizeof *y) : NULL, low = INFINITY;
+	size_t i;
+	int st = 0;
+
+	if (!y) {
+		shcap_sht_free(sht);
+		return shcap_error(SHCAP_ENOMEM, "no memory for a grid of degree %d", m->p);
+	}
+	if (!(st = shcap_sht_synthesise(sht, m->x0 + m->ncoef, y))) {
+		for (i = 0; i < shcap_sht_npoints(sht); i++)
+			low = fmin(low, y[i]);
+		if (!(low > 0))
+			st = shcap_error(SHCAP_EFORMAT, "/mesh/position: the capsule cuts the wall "
+			                 "y = 0: a grid point is at y = %g", low);
+	}
+	free(y);
+	shcap_sht_free(sht);
+	return st;
+}
+
 int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 {
 	struct shcap_mesh_spec spec;
@@ -417,6 +442,14 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 		                 "understood", shape, ref);
 		goto done;
 	}
+	/* what shcap-mesh refuses to build, no reader takes: a capsule through the wall */
+	spec.p = p, spec.u = u;
+	if (shcap_mesh_check(&spec)) {
+		char msg[300];
+		snprintf(msg, sizeof msg, "%s", shcap_errmsg());
+		st = shcap_error(SHCAP_EFORMAT, "/mesh: %s", msg);
+		goto done;
+	}
 	if ((st = mesh_alloc(p, u, &m)))
 		goto done;
 	m->radius = spec.radius;
@@ -435,7 +468,8 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 	    (st = read_doubles(f, "/mesh/cos_theta_fine", 1, &dlf, m->cos_theta_fine, dlf)) ||
 	    (st = read_doubles(f, "/mesh/weights_fine", 1, &dlf, m->weights_fine, dlf)) ||
 	    (st = same_grid("cos_theta", m->cos_theta, m->weights, p)) ||
-	    (st = same_grid("cos_theta_fine", m->cos_theta_fine, m->weights_fine, q)))
+	    (st = same_grid("cos_theta_fine", m->cos_theta_fine, m->weights_fine, q)) ||
+	    (st = above_wall(m)))
 		goto done;
 done:
 	free(shape);

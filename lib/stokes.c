@@ -1,13 +1,19 @@
 /* Single-layer Stokes velocity at the grid nodes (DESIGN §2, §5). API: stokes.h.
  *
  * Free-space part, rotation method (Graham & Sloan). For the target x0 with parameter
- * label (θ0, φ0), the rotated grid of degree q, nodes (θ'_j, φ'_k), j < q+1, k < N' =
- * 2q+2, maps to the parameter-sphere points (Θ_jk, Φ_jk + φ0), with (Θ_jk, Φ_jk) fixed per
- * target latitude θ0 (rotation by θ0 about the y axis, then by φ0 about the z axis), and
+ * label (θ0, φ0), the rotated grid, nodes (θ'_j, φ'_k): the q+1 Gauss-Legendre rings of
+ * degree q times N' equispaced φ', maps to the parameter-sphere points
+ * (Θ_jk, Φ_jk + φ0), with (Θ_jk, Φ_jk) fixed per target latitude θ0 (rotation by θ0
+ * about the y axis, then by φ0 about the z axis), and
  *     u(x0) = 1/(8π) Σ_jk W_j G0(x0 − x(y_jk)) · fdS(y_jk),
  *     W_j = w_j^GL (2π/N') Σ_{n≤q} P_n(cos θ'_j) · 2 sin(θ'_j/2)
- * (the weights of DESIGN §5 times |x̂0 − ŷ|, which F carries). Sharing, per target
- * latitude and ring j:
+ * (the weights of DESIGN §5 times |x̂0 − ŷ|, which F carries), N' = 2q+2 as on the
+ * degree-q grid: the same angular spacing in θ' and φ'. (N' = q+2 would integrate a
+ * band-limited F exactly, at half the cost, and does as well on a nearly spherical
+ * capsule, but F is not band-limited: its φ' content grows with the anisotropy of the
+ * surface metric, and on the ellipsoid 1.2 : 1 : 0.8 of t-stokes.c the error of a
+ * normal load rose from 2e-13 to 5e-8 at p = 8, q = 16.) Sharing, per target latitude
+ * and ring j:
  *   - Θ is even in φ' and Φ odd: nodes k and N'−k share the Legendre sums
  *     a_m(Θ) = Σ_n c_nm P̄_n^m(cos Θ) (cos part) and b_m (sin part) of all six fields
  *     (fdS: degree q, x: degree p);
@@ -74,6 +80,9 @@ enum { NB = 4 };
 enum { NB = 2 };
 #endif
 enum { BV = 2, BL = BV * NB }; /* vd and lanes per block */
+/* Loop over the BV vectors of a block, unrolled so that arrays indexed by v stay in
+ * registers (GCC keeps them in memory otherwise). */
+#define FOR_V(v) _Pragma("GCC unroll 4") for (int v = 0; v < BV; v++)
 enum { CHUNK = 32 / BL };      /* blocks per work unit: 32 rotated nodes */
 enum { NI = 8 };               /* lanes of the image sums */
 enum { NF = 6 };          /* fields on the rotated grids: fdS x, y, z; position x, y, z */
@@ -129,6 +138,9 @@ struct shcap_stokes {
 
 static inline size_t lidx(int n, int m) { return (size_t)n * (n + 1) / 2 + m; }
 
+/* Azimuths N' of the rotated grids (even: the mirror latitude uses node k + N'/2). */
+static inline int rot_nlon(int q) { return 2 * q + 2; }
+
 static void *xalloc(size_t n, int *fail)
 {
 	void *ptr = n ? aligned_alloc(64, (n * sizeof(double) + 63) / 64 * 64) : NULL;
@@ -171,7 +183,7 @@ void shcap_stokes_free(shcap_stokes *s)
 /* Rotated-grid geometry of every latitude pair, in blocks of BL lanes. */
 static void build_geometry(shcap_stokes *s)
 {
-	const int q = s->q, nrot = 2 * q + 2, nu = q + 2;
+	const int q = s->q, nrot = rot_nlon(q), nu = nrot / 2 + 1;
 	const double *ct0 = shcap_sht_cos_theta(s->sp), *st0 = shcap_sht_sin_theta(s->sp);
 	const double *ct = shcap_sht_cos_theta(s->sq), *st = shcap_sht_sin_theta(s->sq);
 	const double *wgl = shcap_sht_weights(s->sq);
@@ -245,7 +257,8 @@ static void build_tables(shcap_stokes *s)
 		for (r = 0; r <= P; r++) {
 			int k = (r * l) % (2 * P);
 			s->cosT[l * (P + 1) + r] = cos(M_PI * k / P);
-			s->sinT[l * (P + 1) + r] = sin(M_PI * k / P);
+			/* exact zeros: the sine terms of r = 0 and r = P (and l = 0) vanish */
+			s->sinT[l * (P + 1) + r] = k % P ? sin(M_PI * k / P) : 0;
 		}
 }
 
@@ -299,7 +312,7 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	s->p = p, s->q = q, s->wall = wall != 0;
 	s->nt = 2 * p + 2, s->P = p + 1, s->L = s->P / 2;
 	s->npair = p / 2 + 1;
-	s->nblk = ((q + 1) * (q + 2) + BL - 1) / BL;
+	s->nblk = ((q + 1) * (rot_nlon(q) / 2 + 1) + BL - 1) / BL;
 	s->nchunk = (s->nblk + CHUNK - 1) / CHUNK;
 	s->nunit = s->npair * s->nchunk;
 	if (!(s->sp = shcap_sht_alloc(p)) || !(s->sq = shcap_sht_alloc(q))) {
@@ -412,18 +425,17 @@ static inline void sums6(const vd *restrict Pb, const double *restrict cf, int k
 	vd a[6][BV];
 
 	for (int c = 0; c < 6; c++)
-		for (int v = 0; v < BV; v++)
+		FOR_V(v)
 			a[c][v] = splat(0);
 	for (int k = k0; k <= k1; k += 2) {
 		const double *restrict c = cf + (size_t)k * NC;
 #pragma GCC unroll 6
 		for (int i = 0; i < 6; i++)
-#pragma GCC unroll 4
-			for (int v = 0; v < BV; v++)
+			FOR_V(v)
 				a[i][v] += c[i] * Pb[k * BV + v];
 	}
 	for (int c = 0; c < 6; c++)
-		for (int v = 0; v < BV; v++)
+		FOR_V(v)
 			out[c][v] = a[c][v];
 }
 
@@ -445,7 +457,7 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 	/* the table of P̄_n^m for the block: seeds P̄_m^m (sqrt(2) of the real basis for
 	 * m > 0, sht.h), then the recurrence in n for all m at once, whose chains are
 	 * independent (a chain of one m alone is latency-bound) */
-	for (int v = 0; v < BV; v++) {
+	FOR_V(v) {
 		vd pmm = splat(0.5 / sqrt(M_PI)); /* P̄_0^0 = 1/sqrt(4π) */
 		x[v] = g[v], cp[v] = g[2 * BV + v], sp[v] = g[3 * BV + v];
 		Pb[v] = pmm;
@@ -457,7 +469,7 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 		}
 	}
 	for (int m = 0; m < q; m++)
-		for (int v = 0; v < BV; v++) {
+		FOR_V(v) {
 			const size_t i = (size_t)s->moff[m] + 1;
 			Pb[i * BV + v] = s->ra[i] * x[v] * Pb[(i - 1) * BV + v];
 		}
@@ -465,10 +477,10 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 		for (int m = 0; m <= q - k; m++) {
 			const size_t i = (size_t)s->moff[m] + k;
 			const double a = s->ra[i], ab = s->rab[i];
-			for (int v = 0; v < BV; v++)
+			FOR_V(v)
 				Pb[i * BV + v] = a * x[v] * Pb[(i - 1) * BV + v] - ab * Pb[(i - 2) * BV + v];
 		}
-	for (int v = 0; v < BV; v++)
+	FOR_V(v)
 		cm[v] = splat(1), sm[v] = splat(0);
 	for (int m = 0; m <= q; m++) {
 		const double *restrict cf = s->cf + (size_t)s->moff[m] * NC;
@@ -478,7 +490,7 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 		vd E[NC][BV], O[NC][BV];
 
 		if (m > 0)
-			for (int v = 0; v < BV; v++) {
+			FOR_V(v) {
 				vd c = cm[v] * cp[v] - sm[v] * sp[v];
 				sm[v] = sm[v] * cp[v] + cm[v] * sp[v];
 				cm[v] = c;
@@ -490,7 +502,7 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 			sums6(Pm, cf + 6, 1, p - m, O + 6);
 		}
 		for (int f = 0; f < nfield; f++)
-			for (int v = 0; v < BV; v++) {
+			FOR_V(v) {
 				vd *ta = Ta + ((size_t)f * P1 + r) * BV + v, *tb = Tb + ((size_t)f * P1 + r) * BV + v;
 				vd A = E[2 * f][v] + O[2 * f][v], B = E[2 * f + 1][v] + O[2 * f + 1][v];
 				vd Ac = A * cm[v], As = A * sm[v], Bc = B * cm[v], Bs = B * sm[v];
@@ -511,46 +523,45 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 }
 
 /* Values at all nt targets of the latitude: g_l = Σ_r Ta_r cos(π r l/P) + Tb_r sin(...),
- * r = 0..rmax (<= P; the sine terms of r = 0, P vanish), from the symmetries
- * g_{nt−l} = C_l − S_l and r-parity for l ↔ P − l. */
+ * r = 0..rmax (<= P), from the symmetries g_{nt−l} = C_l − S_l and r-parity for
+ * l ↔ P − l. Even and odd r in one loop: eight independent sums (latency). */
 static void transform(const shcap_stokes *s, vd *restrict C, const vd *restrict Ta,
                       const vd *restrict Tb, int rmax, vd *restrict V)
 {
-	const int P = s->P, P1 = P + 1, nt = s->nt, smax = rmax < P ? rmax : P - 1;
+	const int P = s->P, P1 = P + 1, nt = s->nt;
 	vd *restrict S = C + P1 * BV;
 
 	for (int l = 0; l <= s->L; l++) {
 		const double *restrict ct = s->cosT + (size_t)l * P1, *restrict st = s->sinT + (size_t)l * P1;
 		vd ce[BV], co[BV], se[BV], so[BV];
-		for (int v = 0; v < BV; v++)
+		int r;
+		FOR_V(v)
 			ce[v] = co[v] = se[v] = so[v] = splat(0);
-		for (int r = 0; r <= rmax; r += 2)
-			for (int v = 0; v < BV; v++)
+		for (r = 0; r < rmax; r += 2)
+			FOR_V(v) {
 				ce[v] += ct[r] * Ta[r * BV + v];
-		for (int r = 1; r <= rmax; r += 2)
-			for (int v = 0; v < BV; v++)
-				co[v] += ct[r] * Ta[r * BV + v];
-		if (l > 0) {
-			for (int r = 2; r <= smax; r += 2)
-				for (int v = 0; v < BV; v++)
-					se[v] += st[r] * Tb[r * BV + v];
-			for (int r = 1; r <= smax; r += 2)
-				for (int v = 0; v < BV; v++)
-					so[v] += st[r] * Tb[r * BV + v];
-		}
-		for (int v = 0; v < BV; v++) {
+				co[v] += ct[r + 1] * Ta[(r + 1) * BV + v];
+				se[v] += st[r] * Tb[r * BV + v];
+				so[v] += st[r + 1] * Tb[(r + 1) * BV + v];
+			}
+		if (r == rmax)
+			FOR_V(v) {
+				ce[v] += ct[r] * Ta[r * BV + v];
+				se[v] += st[r] * Tb[r * BV + v];
+			}
+		FOR_V(v) {
 			C[(P - l) * BV + v] = ce[v] - co[v];
 			S[(P - l) * BV + v] = so[v] - se[v];
 			C[l * BV + v] = ce[v] + co[v];
 			S[l * BV + v] = se[v] + so[v];
 		}
 	}
-	for (int v = 0; v < BV; v++) {
+	FOR_V(v) {
 		V[v] = C[v];
 		V[P * BV + v] = C[P * BV + v];
 	}
 	for (int l = 1; l < P; l++)
-		for (int v = 0; v < BV; v++) {
+		FOR_V(v) {
 			V[l * BV + v] = C[l * BV + v] + S[l * BV + v];
 			V[(nt - l) * BV + v] = C[l * BV + v] - S[l * BV + v];
 		}
@@ -569,7 +580,7 @@ static void kernel_block(const shcap_stokes *s, vd *restrict acc, const vd *rest
 	for (int l = 0; l < nt; l++) {
 		const vd x0 = splat(X0[l]), y0 = splat(X0[s->np_p + l]),
 		         z0 = splat(X0[2 * s->np_p + l]);
-		for (int v = 0; v < BV; v++) {
+		FOR_V(v) {
 			vd ax = acc[(3 * l) * BV + v], ay = acc[(3 * l + 1) * BV + v],
 			   az = acc[(3 * l + 2) * BV + v];
 			for (int F = 0; F < 2; F++) {
@@ -617,7 +628,7 @@ static void run_unit(const shcap_stokes *s, struct scratch *w, int unit)
 	/* lane sums in a fixed order */
 	for (int i = 0; i < 2 * nt * 3; i++) {
 		double sum = 0;
-		for (int v = 0; v < BV; v++)
+		FOR_V(v)
 			for (int b = 0; b < NB; b++)
 				sum += w->acc[i * BV + v][b];
 		part[i] = sum;

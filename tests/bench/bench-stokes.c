@@ -2,7 +2,8 @@
  * 1 and 2 OpenMP threads, unbounded and with a wall, and the growth exponent fitted in p
  * (least squares of log t against log p). A deformed capsule (radius about 1) with a
  * smooth load, centre at height 2, so that the image part uses its degree-q grid.
- * Times are the best of repeated calls (the machine may be shared); no assertions. */
+ * Times are the best of repeated calls (the machine may be shared); the CPU time of the
+ * 1-thread calls is printed too, as it is less affected by other load. No assertions. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,13 +15,15 @@
 #include "status.h"
 #include "stokes.h"
 
-static double now(void)
+static double clk(clockid_t id)
 {
 	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(id, &ts);
 	return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
+
+static double now(void) { return clk(CLOCK_MONOTONIC); }
 
 static void shape(double th, double ph, double X[3])
 {
@@ -30,21 +33,25 @@ static void shape(double th, double ph, double X[3])
 	X[2] = r * cos(th);
 }
 
-/* Best time of calls totalling at least `budget` seconds (and at least 3 calls). */
+/* Best wall time (and best process CPU time) of calls totalling at least `budget`
+ * seconds (and at least 3 calls). */
 static double best_time(shcap_stokes *st, const double *xc, const double *fdS, double *u,
-                        double budget)
+                        double budget, double *cpu)
 {
 	double best = INFINITY, t0 = now();
 	int n = 0;
 
+	*cpu = INFINITY;
 	while (n < 3 || now() - t0 < budget) {
-		double t = now();
+		double t = now(), c = clk(CLOCK_PROCESS_CPUTIME_ID);
 		if (shcap_stokes_velocity(st, xc, fdS, u)) {
 			fprintf(stderr, "bench-stokes: %s\n", shcap_errmsg());
 			exit(1);
 		}
 		t = now() - t;
+		c = clk(CLOCK_PROCESS_CPUTIME_ID) - c;
 		best = t < best ? t : best;
+		*cpu = c < *cpu ? c : *cpu;
 		n++;
 	}
 	return best;
@@ -53,10 +60,11 @@ static double best_time(shcap_stokes *st, const double *xc, const double *fdS, d
 int main(void)
 {
 	const int ps[] = { 8, 12, 16, 24 }, np = sizeof ps / sizeof *ps;
-	double t[4][2][2]; /* [p][wall][threads-1] */
+	double t[4][2][2], cpu[4][2][2]; /* [p][wall][threads-1] */
 
-	printf("# bench-stokes: seconds per shcap_stokes_velocity, q = 2p (best of repeats)\n");
-	printf("#  p    q  unbounded 1 thr  unbounded 2 thr  wall 1 thr  wall 2 thr\n");
+	printf("# bench-stokes: seconds per shcap_stokes_velocity, q = 2p (best of repeats;\n"
+	       "# in brackets the CPU time of the 1-thread calls)\n");
+	printf("#  p    q  unbounded 1 thr        2 thr  wall 1 thr           2 thr\n");
 	for (int i = 0; i < np; i++) {
 		const int p = ps[i], q = 2 * p;
 		shcap_sht *sp = shcap_sht_alloc(p), *sq = shcap_sht_alloc(q);
@@ -93,24 +101,28 @@ int main(void)
 			}
 			for (int th = 1; th <= 2; th++) {
 				omp_set_num_threads(th);
-				t[i][wall][th - 1] = best_time(st, xc, f, u, p < 20 ? 1.0 : 3.0);
+				t[i][wall][th - 1] = best_time(st, xc, f, u, p < 20 ? 1.0 : 3.0,
+				                               &cpu[i][wall][th - 1]);
 			}
 			shcap_stokes_free(st);
 		}
-		printf("  %2d  %3d  %15.5f  %15.5f  %10.5f  %10.5f\n", p, q, t[i][0][0], t[i][0][1],
-		       t[i][1][0], t[i][1][1]);
+		printf("  %2d  %3d  %.5f (%.5f)  %.5f  %.5f (%.5f)  %.5f\n", p, q, t[i][0][0],
+		       cpu[i][0][0], t[i][0][1], t[i][1][0], cpu[i][1][0], t[i][1][1]);
 		free(g), free(xc), free(f), free(u);
 		shcap_sht_free(sp), shcap_sht_free(sq);
 	}
-	printf("# growth exponent b of t = c p^b (least squares over p = 8..24):\n#    ");
-	for (int c = 0; c < 4; c++) {
+	printf("# growth exponent b of t = c p^b (least squares over p = 8..24):\n#   ");
+	for (int c = 0; c < 6; c++) {
+		const int wall = c / 3 % 2, th = c % 3 == 1 ? 2 : 1, usecpu = c % 3 == 2;
 		double sx = 0, sy = 0, sxx = 0, sxy = 0;
 		for (int i = 0; i < np; i++) {
-			double x = log(ps[i]), y = log(t[i][c / 2][c % 2]);
+			double x = log(ps[i]);
+			double y = log(usecpu ? cpu[i][wall][0] : t[i][wall][th - 1]);
 			sx += x, sy += y, sxx += x * x, sxy += x * y;
 		}
-		printf("  %s %d thr: %.2f", c / 2 ? "wall" : "unbounded", c % 2 + 1,
-		       (np * sxy - sx * sy) / (np * sxx - sx * sx));
+		printf(" %s %s: %.2f%s", wall ? "wall" : "unbounded",
+		       usecpu ? "cpu" : th == 1 ? "1 thr" : "2 thr",
+		       (np * sxy - sx * sy) / (np * sxx - sx * sx), c == 2 ? "\n#   " : "");
 	}
 	printf("\n#    speed-up with 2 threads at p = 16: unbounded %.2f, wall %.2f\n",
 	       t[2][0][0] / t[2][0][1], t[2][1][0] / t[2][1][1]);

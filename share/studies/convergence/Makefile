@@ -1,0 +1,109 @@
+# Error against run time for the paper's central scene (Ca = 0.15, Omega = 5/3, H = 2,
+# three periods, the first skipped): D_peak, phase lag, mean U_lat and the final shape
+# of each run against a reference run at p = 20, tol 1e-8.  GNU make.
+#
+#   make              every run of the design below, the table, the figure, the advice
+#   make -j2 space    one group only: space, time, front (see below)
+#   make slurm        a Slurm job array of the runs
+#
+# The design (every case is an imex4 run unless said):
+#   space  p = 6, 8, 10, 12, 16 at tol 1e-8: the error of the surface degree alone;
+#   time   p = 12, each method over the tolerances it reaches in a sensible time:
+#          imex4 and rk8pd 1e-3..1e-8, imex3, rkf45, rkck 1e-3..1e-7, imex2 1e-3..1e-6;
+#   front  imex4 at p = 6, 8, 10 over 1e-3..1e-7 and p = 16 over 1e-4..1e-6: the
+#          cheapest pairs (p, tol), where the advice for 1e-2, 1e-3, 1e-4 comes from.
+# Spatial and temporal errors add; the design measures each alone at p = 12 and their
+# sum along the front, without the 6 x 6 x 6 grid.  Wall time is /run@wall_seconds of
+# one thread; the evaluations (/run@rhs_evals) are the machine-independent cost.
+
+HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+include $(HERE)/../study.mk
+
+RESULTS ?= results
+CA   = 0.15
+OM   = 1.6667
+H    = 2
+NPER = 3
+SKIP = 1
+REF_P   ?= 20
+REF_TOL ?= 1e-8
+
+# $(call c,P,TOL,METHOD)
+c    = $(call case,$(CA),$(OM),$(H),$(1),$(2),$(3),$(NPER),)
+REF  = $(call c,$(REF_P),$(REF_TOL),imex4)
+tols = $(wordlist $(1),$(2),1e-3 1e-4 1e-5 1e-6 1e-7 1e-8)
+
+SPACE = $(foreach p,6 8 10 12 16,$(call c,$(p),1e-8,imex4))
+TIME  = $(foreach t,$(call tols,1,6),$(call c,12,$(t),imex4) $(call c,12,$(t),rk8pd)) \
+        $(foreach t,$(call tols,1,5),$(call c,12,$(t),imex3) $(call c,12,$(t),rkf45) $(call c,12,$(t),rkck)) \
+        $(foreach t,$(call tols,1,4),$(call c,12,$(t),imex2))
+FRONT = $(foreach p,6 8 10,$(foreach t,$(call tols,1,5),$(call c,$(p),$(t),imex4))) \
+        $(foreach t,$(call tols,2,4),$(call c,16,$(t),imex4))
+CASES = $(sort $(SPACE) $(TIME) $(FRONT))
+ROWS  = $(CASES:%=$(OUT)/row/%.tsv)
+SLURM_TARGETS = $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/mom/%.h5)
+
+
+.PHONY: cases all space time front runs tables figures report clean distclean list
+all: tables figures report
+space: $(SPACE:%=$(OUT)/row/%.tsv)
+time:  $(TIME:%=$(OUT)/row/%.tsv)
+front: $(FRONT:%=$(OUT)/row/%.tsv)
+runs:  $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/run/%.h5)
+# The cases without the reference, cheapest degrees first.
+cases: $(foreach p,6 8 10 12 16,$(filter %.h5,$(foreach c,$(CASES),$(if $(filter p$(p),$(subst _, ,$(c))),$(OUT)/mom/$(c).h5))))
+tables: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv
+figures: $(RESULTS)/error-vs-time.png
+report: $(RESULTS)/README-snippet.md
+list:
+	@for c in $(REF) $(CASES); do echo $$c; done
+
+# The reference: its shcap-lag line and its final coefficients.
+$(OUT)/ref/lag.tsv: $(OUT)/mom/$(REF).h5
+	@mkdir -p $(@D)
+	$(LAG) -q --skip-periods $(SKIP) --no-header $< > $@.tmp
+	@mv $@.tmp $@
+$(OUT)/ref/x.txt: $(OUT)/run/$(REF).h5
+	@mkdir -p $(@D)
+	sh $(STUDIES)/lastx.sh $< > $@.tmp
+	@mv $@.tmp $@
+
+# One row per case: what it cost and its errors against the reference.
+$(OUT)/row/%.tsv: $(OUT)/mom/%.h5 $(OUT)/ref/lag.tsv $(OUT)/ref/x.txt $(HERE)/row.awk
+	@mkdir -p $(@D)
+	@$(LAG) -q --skip-periods $(SKIP) --no-header $< > $@.lag
+	@sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 > $@.x
+	@$(H5ATTRS) $(OUT)/run/$*.h5 /run > $@.run
+	@$(AWK) -v name=$* -f $(HERE)/row.awk $(OUT)/ref/lag.tsv $(OUT)/ref/x.txt $@.lag $@.x $@.run > $@.tmp
+	@rm -f $@.lag $@.x $@.run
+	@mv $@.tmp $@
+
+$(RESULTS)/convergence.tsv: $(ROWS)
+	@mkdir -p $(@D)
+	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\n'; \
+	  cat $(ROWS) | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/recommended.tsv: $(RESULTS)/convergence.tsv $(HERE)/recommend.awk
+	@$(AWK) -f $(HERE)/recommend.awk $< > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/error-vs-time.png: $(RESULTS)/convergence.tsv $(GPDIR)/convergence/error-vs-time.gp $(GPDIR)/shcap.gp | check-gnuplot
+	@$(AWK) -F'\t' -v OFS='\t' 'NR > 1 { k = $$4 " p=" $$2; if (!(k in s)) { s[k] = ++n; key[n] = k } \
+	  line[k] = line[k] $$0 "\n" } END { for (i = 1; i <= n; i++) printf "%s\n%s\n\n", key[i], line[key[i]] }' \
+	  $< > $(RESULTS)/series.tsv.tmp
+	@mv $(RESULTS)/series.tsv.tmp $(RESULTS)/series.tsv
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(GPDIR)/convergence/error-vs-time.gp
+	@echo "wrote $@"
+
+$(RESULTS)/README-snippet.md: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(HERE)/snippet.sh
+	@sh $(HERE)/snippet.sh $(RESULTS) "$(REF)" > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+clean:
+	rm -rf $(RESULTS)
+distclean: clean
+	rm -rf $(OUT)

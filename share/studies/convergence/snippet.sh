@@ -1,0 +1,47 @@
+#!/bin/sh
+# snippet.sh RESULTS REF: a README section (markdown) from RESULTS/convergence.tsv and
+# RESULTS/recommended.tsv: the recommended settings and the numbers behind them.
+set -eu
+R=$1; REF=$2
+T=$R/convergence.tsv; A=$R/recommended.tsv
+n=$(($(wc -l < "$T") - 1))
+cat <<EOF2
+## Accuracy against run time
+
+\`make -C share/studies/convergence\` runs the paper's central scene (Ca = 0.15,
+Ω = 5/3, H = 2, three periods, the first skipped) $n times over the degree p, the
+tolerance and the method, and compares each run with a reference at p = 20,
+tol 1e-8 (\`$REF\`): the relative errors of D̂_peak, the phase lag and the mean
+migration velocity, and the RMS distance (units a) between the final surface and
+the reference's.  Times are one thread of this 2-core machine
+(\`/run@wall_seconds\`); the evaluations of the velocity are the machine-independent cost.
+
+![error against wall time](share/studies/convergence/results/error-vs-time.png)
+
+Cheapest settings that keep all four errors within the accuracy:
+
+| accuracy | p | --tol | --method | wall time (s) | evaluations | largest error |
+| --- | --- | --- | --- | --- | --- | --- |
+EOF2
+awk -F'\t' 'NR > 1 && $9 == "wall time" { printf "| %s | %s | %s | %s | %.1f | %s | %.2g |\n", $1, $2, $3, $4, $5, $6, $7 }' "$A"
+cat <<EOF2
+
+The runs along the imex4 front (all errors, as fractions):
+
+| p | --tol | wall (s) | evaluations | D̂_peak | phase lag | mean U_lat | shape (a) |
+| --- | --- | --- | --- | --- | --- | --- | --- |
+EOF2
+awk -F'\t' 'NR > 1 && $4 == "imex4" { printf "| %s | %s | %.1f | %s | %.1e | %.1e | %.1e | %.1e |\n", $2, $3, $5, $8, $12, $13, $14, $15 }' "$T" | sort -t'|' -k2,2n -k3,3gr
+cat <<EOF2
+
+At p = 12 the methods compare as follows (largest of the four errors, and evaluations):
+
+EOF2
+awk -F'\t' 'NR > 1 && $2 == 12 { m[$4] = 1; t[$3] = 1; v[$3, $4] = sprintf("%.1e (%s)", $16, $8) }
+    END { split("imex4 imex3 imex2 rkf45 rkck rk8pd", all, " ")
+          for (i = 1; i <= 6; i++) if (all[i] in m) mm[++nm] = all[i]
+          printf "| --tol |"; for (i = 1; i <= nm; i++) printf " %s |", mm[i]; printf "\n"
+          printf "| --- |"; for (i = 1; i <= nm; i++) printf " --- |"; printf "\n"
+          split("1e-3 1e-4 1e-5 1e-6 1e-7 1e-8", ts, " ")
+          for (j = 1; j <= 6; j++) { if (!(ts[j] in t)) continue; printf "| %s |", ts[j]
+              for (i = 1; i <= nm; i++) printf " %s |", ((ts[j], mm[i]) in v) ? v[ts[j], mm[i]] : "–"; printf "\n" } }' "$T"

@@ -1,0 +1,149 @@
+# The study of share/paper (Zhu, Rabault & Brandt): a capsule near a wall in oscillating
+# shear, Figs 2-14, with shcap.  GNU make.
+#
+#   make            the full study (p, tol from share/studies/convergence), into results-full/
+#   make quick      a reduced study (p = 8, 4 periods, fewer cases), into results-quick/
+#   make -j2 ...    two runs at a time, one thread each (THREADS=1)
+#   make slurm      a Slurm job array of the runs (SET=quick for the reduced study)
+#
+# Runs go to out/run/NAME.h5, NAME the case's parameters (../study.mk); nothing up to
+# date is re-run.  Tables, figures and REPORT.md go to results-$(SET)/.
+
+HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+include $(HERE)/../study.mk
+
+SET    ?= full
+METHOD ?= imex4
+OM53    = 1.6667
+
+ifeq ($(SET),quick)
+# p = 8 and tol 1e-4: about 1e-3 of the reference in D_peak and phase lag, 1e-2 in the
+# mean migration (share/studies/convergence); steps are then set by the 40 outputs a
+# period.  Four periods, the first one skipped as transient.
+P      ?= 8
+TOL    ?= 1e-4
+NPER   ?= 4
+SKIP   ?= 1
+TE     ?= 15
+CA_OM53   ?= 0.03 0.05 0.075 0.1 0.12 0.15 0.2 0.3 0.6 1.2
+CA_EXTRA  ?= 0.0375
+# At p = 8 the slow shear Omega = 0.5 stretches the capsule so far (D_peak 0.55 at
+# Ca = 0.75) that the volume drifts by 0.9 % in 4 periods, and past the solver's 1 %
+# bound for Ca >= 0.9: the sweep stops at 0.75, which still brackets Ca_opt.
+CA_OM05   ?= 0.1 0.2 0.3 0.45 0.6 0.75
+CA_OM3    ?= 0.03 0.05 0.075 0.1 0.15 0.2 0.3 0.6
+OM_SWEEP  ?= 0 0.5 1 1.6667 2 3 3.3333 5
+H_WALL    ?= 1.5 2 2.5 3 4 inf
+else
+# The full study: p = 12, tol 1e-5 (share/studies/convergence: errors ~1e-4, well
+# below what a plot resolves); six periods, two skipped.
+P      ?= 12
+TOL    ?= 1e-5
+NPER   ?= 6
+SKIP   ?= 2
+TE     ?= 20
+CA_OM53   ?= 0.01 0.02 0.03 0.05 0.075 0.1 0.12 0.15 0.2 0.3 0.45 0.6 0.9 1.2
+CA_EXTRA  ?= 0.0375
+# p = 12 keeps the volume drift of Omega = 0.5 at Ca = 0.9 to 0.3 % in 4 periods.
+CA_OM05   ?= 0.05 0.1 0.15 0.2 0.3 0.45 0.6 0.75 0.9 1.2
+CA_OM3    ?= 0.02 0.03 0.05 0.075 0.1 0.12 0.15 0.2 0.3 0.6 1.2
+OM_SWEEP  ?= 0 0.25 0.5 1 1.3333 1.6667 2 2.5 3 3.3333 4 5
+H_WALL    ?= 1.25 1.5 2 2.5 3 4 6 inf
+endif
+RESULTS ?= results-$(SET)
+H3       = 1.5 2 3
+OM_WALL  = 1 1.6667 2 3.3333
+
+# $(call c,CA,OMEGA,H): a case of this set.
+c = $(call case,$(1),$(2),$(3),$(P),$(TOL),$(METHOD),$(NPER),$(TE))
+
+CASES_CA  = $(foreach h,$(H3),$(foreach a,$(CA_OM53),$(call c,$(a),$(OM53),$(h)))) \
+            $(foreach a,$(CA_EXTRA),$(call c,$(a),$(OM53),2))
+CASES_OMC = $(foreach a,$(CA_OM05),$(call c,$(a),0.5,2)) $(foreach a,$(CA_OM3),$(call c,$(a),3,2))
+CASES_OM  = $(foreach h,$(H3),$(foreach w,$(OM_SWEEP),$(call c,0.3,$(w),$(h))))
+CASES_H   = $(foreach w,$(OM_WALL),$(foreach h,$(H_WALL),$(call c,0.3,$(w),$(h))))
+# Time series of Figs 2-4, 6 and 11: label = case.
+SERIES    = ca0.15_om1_h2 ca0.3_om1_h2 ca0.3_om2_h2 \
+            ca0.0375_om1.6667_h2 ca0.15_om1.6667_h2 ca0.6_om1.6667_h2 \
+            ca0.075_om1.6667_h2 ca0.12_om1.6667_h2 ca0.03_om1.6667_h2
+series_case = $(call c,$(call kv,ca,$(1)),$(call kv,om,$(1)),$(call kv,h,$(1)))
+CASES_TS  = $(foreach s,$(SERIES),$(call series_case,$(s)))
+CASES     = $(sort $(CASES_CA) $(CASES_OMC) $(CASES_OM) $(CASES_H) $(CASES_TS))
+
+RUNS      = $(CASES:%=$(OUT)/run/%.h5)
+LAGDIR    = $(OUT)/lag-skip$(SKIP)
+LAGS      = $(CASES:%=$(LAGDIR)/%.tsv)
+TABLES    = $(addprefix $(RESULTS)/,cases.tsv series.tsv ca-opt.tsv summary.tsv)
+FIGS      = $(addprefix $(RESULTS)/,fig02-trajectories.png fig03-migration-time.png \
+            fig04-velocities.png fig05-ulat-ca.png fig06-ulat-dn-time.png \
+            fig07-ulat-dn-ca.png fig08-ulat-omega.png fig09-ulat-ca-omega.png \
+            fig10-ulat-dn-ca-omega.png fig11-dhat-time.png fig12-dpeak-ca.png \
+            fig13-dpeak-omega-wall.png fig14-lag-ca.png)
+SLURM_TARGETS = $(LAGS)
+SLURM_VARS    = SET=$(SET)
+SLURM_DIR     = $(OUT)/slurm-$(SET)
+
+.PHONY: all quick runs lags tables figures report clean distclean list
+all: tables figures report
+
+quick:
+	@$(MAKE) --no-print-directory SET=quick all
+
+runs: $(RUNS)
+lags: $(LAGS)
+tables: $(TABLES)
+figures: $(FIGS)
+report: $(RESULTS)/REPORT.md
+list:
+	@for c in $(CASES); do echo $$c; done
+
+# One line per case: its name, the shcap-lag line and how the run went.
+$(LAGDIR)/%.tsv: $(OUT)/mom/%.h5
+	@mkdir -p $(@D)
+	@{ printf '%s\t' $*; $(LAG) -q --skip-periods $(SKIP) --no-header $< | tr -d '\n'; \
+	  $(H5ATTRS) $(OUT)/run/$*.h5 /run | $(AWK) -F'\t' '{ v[$$1] = $$2 } \
+	  END { printf "\t%s\t%s\t%s\n", v["wall_seconds"], v["steps"], v["rhs_evals"] }'; } > $@.tmp
+	@mv $@.tmp $@
+
+# cases.tsv: every case of the set; series.tsv: the time series of the figures.
+$(RESULTS)/cases.tsv: $(LAGS)
+	@mkdir -p $(@D)
+	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\n'; \
+	  cat $(LAGS) | $(AWK) -F'\t' -v OFS='\t' '{ w = ($$1 ~ /_hinf_/) ? 0 : 1; \
+	    h = w ? $$4 : "inf"; print $$1, $$2, $$3, h, w, "$(P)", "$(TOL)", "$(METHOD)", \
+	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/series.tsv: $(CASES_TS:%=$(OUT)/mom/%.h5) $(HERE)/series.awk
+	@mkdir -p $(@D)
+	@for s in $(SERIES); do \
+	  c=$$(echo $$s | sed 's/$$/_p$(P)_tol$(TOL)_m$(METHOD)_n$(NPER)/'); \
+	  $(AWK) -v label=$$s -v skip=$(SKIP) -f $(HERE)/series.awk $(OUT)/tsv/$$c.tsv; \
+	done > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/ca-opt.tsv: $(RESULTS)/cases.tsv $(HERE)/analyse.awk
+	@$(AWK) -v what=caopt -f $(HERE)/analyse.awk $< > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/summary.tsv: $(RESULTS)/cases.tsv $(HERE)/analyse.awk
+	@$(AWK) -v what=summary -f $(HERE)/analyse.awk $< > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/%.png: $(GPDIR)/paper/%.gp $(GPDIR)/shcap.gp $(TABLES) | check-gnuplot
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $<
+	@echo "wrote $@"
+
+$(RESULTS)/REPORT.md: $(TABLES) $(HERE)/report.sh $(HERE)/analyse.awk
+	@sh $(HERE)/report.sh $(RESULTS) "$(SET)" "p = $(P), tol = $(TOL), $(METHOD), $(NPER) periods, $(SKIP) skipped" > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+clean:
+	rm -rf $(RESULTS)
+distclean: clean
+	rm -rf $(OUT)

@@ -1,0 +1,85 @@
+# Stability of shcap-step on stiff and extreme scenes: every case either reaches its
+# final time with a bounded volume drift, or stops with the reason it detected (exit
+# status 3, /run@status), and never writes NaN or hangs (each case runs under
+# timeout(1); a timeout is recorded as such).  GNU make.
+#
+#   make                 the representative subset: p = 8, imex4 and rkf45, every
+#                        Ca x Omega x H, one period (steady shear: t = 4)
+#   make GRID=full       the whole grid: p = 8, 16, 24 and every method (1728 cases;
+#                        meant for a cluster: make GRID=full slurm)
+#   make -j2 ...         two cases at a time, one thread each
+#
+# One record per case, out/rec/NAME.tsv, made even when the run stops or times out;
+# results/stability.tsv gathers them and results/summary.md says where each method
+# is usable.
+
+HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+include $(HERE)/../study.mk
+
+GRID    ?= subset
+RESULTS ?= results$(if $(filter full,$(GRID)),-full)
+TIMEOUT ?= 900
+TOL     ?= 1e-5
+NPER    ?= 1
+TE      ?= 4
+
+CA_S  = 0.005 0.01 0.03 0.15 0.6 1.2
+OM_S  = 0 0.5 1.6667 10
+H_S   = 1.2 1.5 3 inf
+ifeq ($(GRID),full)
+P_S      ?= 8 16 24
+METHOD_S ?= imex4 imex3 imex2 rkf45 rkck rk8pd
+else
+P_S      ?= 8
+METHOD_S ?= imex4 rkf45
+endif
+
+CASES = $(foreach p,$(P_S),$(foreach m,$(METHOD_S),$(foreach h,$(H_S),$(foreach w,$(OM_S),\
+          $(foreach a,$(CA_S),$(call case,$(a),$(w),$(h),$(p),$(TOL),$(m),$(NPER),$(TE)))))))
+RECS  = $(CASES:%=$(OUT)/rec/%.tsv)
+SLURM_TARGETS = $(RECS)
+SLURM_VARS    = GRID=$(GRID) TIMEOUT=$(TIMEOUT)
+SLURM_DIR     = $(OUT)/slurm-$(GRID)
+SLURM_TIME    = $(shell echo $$(( ($(TIMEOUT) + 120) / 60 )))
+
+.PHONY: all records tables figures report clean distclean list
+all: tables figures report
+records: $(RECS)
+tables: $(RESULTS)/stability.tsv
+figures: $(RESULTS)/cost-vs-ca.png
+report: $(RESULTS)/summary.md
+list:
+	@for c in $(CASES); do echo $$c; done
+
+# A case: its own mesh file, the solver under timeout, then the record.  The recipe
+# succeeds whatever the solver did, so that make goes on and the record says it.
+$(OUT)/rec/%.tsv: | $(TOOLS)
+	@mkdir -p $(@D) $(OUT)/run $(OUT)/log
+	@rm -f $(OUT)/run/$*.h5 $(OUT)/run/$*.h5.partial
+	@echo "case $*"
+	@$(MESH) -q $(call mesh_args,$*) -o $(OUT)/run/$*.mesh.h5
+	@s=$$(date +%s.%N); \
+	timeout -k 30 $(TIMEOUT) $(STEP) --threads $(THREADS) $(call step_args,$*) \
+	  -o $(OUT)/run/$*.h5 $(OUT)/run/$*.mesh.h5 2> $(OUT)/log/$*.log; rc=$$?; \
+	e=$$(date +%s.%N); rm -f $(OUT)/run/$*.mesh.h5; \
+	sh $(HERE)/record.sh $* $$rc $$(echo "$$e - $$s" | bc) $(OUT)/run/$*.h5 $(TIMEOUT) > $@.tmp && mv $@.tmp $@
+
+$(RESULTS)/stability.tsv: $(RECS)
+	@mkdir -p $(@D)
+	@{ sh $(HERE)/record.sh --header; cat $(RECS); } > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/summary.md: $(RESULTS)/stability.tsv $(HERE)/summary.awk
+	@$(AWK) -f $(HERE)/summary.awk $< > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/cost-vs-ca.png: $(RESULTS)/stability.tsv $(GPDIR)/stability/cost-vs-ca.gp $(GPDIR)/shcap.gp | check-gnuplot
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(GPDIR)/stability/cost-vs-ca.gp
+	@echo "wrote $@"
+
+clean:
+	rm -rf $(RESULTS)
+distclean: clean
+	rm -rf $(OUT)

@@ -1,0 +1,92 @@
+# summary.awk: results/summary.md of the stability study from stability.tsv: counts of
+# outcomes, where each method finishes, what it costs, why the others stopped.
+BEGIN { FS = "\t"; split("imex4 imex3 imex2 rkf45 rkck rk8pd", ML, " "); SLOW = 60 }
+NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+{
+    n++
+    m = $c["method"]; a = $c["ca"] + 0; w = $c["omega"]; h = $c["height"]; p = $c["p"]; o = $c["outcome"]
+    meth[m] = 1; cas[a] = 1; oms[w] = 1; hs[h] = 1; ps[p] = 1
+    cnt[m, o]++; tot[m]++; all[o]++
+    key = m SUBSEP p SUBSEP a
+    nk[key]++; if (o == "finished") fk[key]++
+    el = $c["elapsed"] + 0; if (el > tk[key]) tk[key] = el
+    if (o == "finished") {
+        d = $c["volume_drift"] + 0; if (d > dk[key]) dk[key] = d
+        te = $c["top_energy"] + 0; if (te > ek[key]) ek[key] = te
+        if (d > dmax) { dmax = d; dmaxc = $c["case"] }
+    }
+    hm = $c["h_min"]; if (o == "finished" && (!(key in hk) || hm + 0 < hk[key])) hk[key] = hm + 0
+    kh = m SUBSEP p SUBSEP h; nh[kh]++; if (o == "finished") fh[kh]++
+    kw = m SUBSEP p SUBSEP w; nw[kw]++; if (o == "finished") fw[kw]++
+    if ($c["nan_values"] + 0 > 0) { nanc++; nanl = nanl "\n- " $c["case"] }
+    if (o != "finished") bad[++nb] = sprintf("| %s | %s | %s | %s | %s | %s | %s | %.1f |", m, p, $c["ca"], w, h, o, $c["reason"], el)
+}
+function cell(f, t) { return (f + 0) "/" t }
+END {
+    print "# Stability of shcap-step on stiff and extreme scenes"
+    print ""
+    printf "%d cases (Ca × Ω × H × p × method; one period of oscillating shear, t = 4 in steady shear),", n
+    print " each run under timeout(1), one thread.  Outcomes:"
+    printf "%d finished, %d stopped on a detected instability, %d timed out, %d other errors, %d interrupted;",
+        all["finished"], all["stopped"], all["timeout"], all["error"], all["interrupted"]
+    printf " stored states with NaN or Inf: %d files.", nanc
+    if (dmaxc != "") printf "  Largest volume drift of a finished run: %.2g (%s).", dmax, dmaxc
+    print "\n"
+    print "## Finished runs by capillary number"
+    print ""
+    print "Each cell: finished/cases over Ω and H, then the longest wall time (s) among them."
+    print ""
+    nc = 0; for (a in cas) ca[++nc] = a + 0
+    for (i = 2; i <= nc; i++) for (j = i; j > 1 && ca[j] < ca[j - 1]; j--) { t = ca[j]; ca[j] = ca[j - 1]; ca[j - 1] = t }
+    np = 0; for (p in ps) pp[++np] = p + 0
+    for (i = 2; i <= np; i++) for (j = i; j > 1 && pp[j] < pp[j - 1]; j--) { t = pp[j]; pp[j] = pp[j - 1]; pp[j - 1] = t }
+    printf "| method | p |"; for (i = 1; i <= nc; i++) printf " Ca %s |", ca[i]; print ""
+    printf "| --- | --- |"; for (i = 1; i <= nc; i++) printf " --- |"; print ""
+    for (k = 1; k <= 6; k++) { m = ML[k]; if (!(m in meth)) continue
+        for (q = 1; q <= np; q++) { p = pp[q]
+            line = sprintf("| %s | %s |", m, p); any = 0
+            for (i = 1; i <= nc; i++) { key = m SUBSEP p SUBSEP ca[i]
+                if (!(key in nk)) { line = line " – |"; continue }
+                any = 1; line = line sprintf(" %s, %.0f s |", cell(fk[key], nk[key]), tk[key]) }
+            if (any) print line } }
+    print ""
+    print "## Finished runs by wall distance and by frequency"
+    print ""
+    nh_ = 0; for (h in hs) hh[++nh_] = h
+    for (i = 2; i <= nh_; i++) for (j = i; j > 1 && (hh[j] == "inf" ? 1e9 : hh[j] + 0) < (hh[j - 1] == "inf" ? 1e9 : hh[j - 1] + 0); j--) { t = hh[j]; hh[j] = hh[j - 1]; hh[j - 1] = t }
+    nw_ = 0; for (w in oms) ww[++nw_] = w + 0
+    for (i = 2; i <= nw_; i++) for (j = i; j > 1 && ww[j] < ww[j - 1]; j--) { t = ww[j]; ww[j] = ww[j - 1]; ww[j - 1] = t }
+    printf "| method | p |"; for (i = 1; i <= nh_; i++) printf " H %s |", hh[i]
+    for (i = 1; i <= nw_; i++) printf " Ω %s |", ww[i]; print ""
+    printf "| --- | --- |"; for (i = 1; i <= nh_ + nw_; i++) printf " --- |"; print ""
+    for (k = 1; k <= 6; k++) { m = ML[k]; if (!(m in meth)) continue
+        for (q = 1; q <= np; q++) { p = pp[q]; line = sprintf("| %s | %s |", m, p); any = 0
+            for (i = 1; i <= nh_; i++) { kh = m SUBSEP p SUBSEP hh[i]; if (kh in nh) any = 1
+                line = line " " ((kh in nh) ? cell(fh[kh], nh[kh]) : "–") " |" }
+            for (i = 1; i <= nw_; i++) { kw = m SUBSEP p SUBSEP ww[i]
+                line = line " " ((kw in nw) ? cell(fw[kw], nw[kw]) : "–") " |" }
+            if (any) print line } }
+    print ""
+    print "## Where each method is usable"
+    print ""
+    for (k = 1; k <= 6; k++) { m = ML[k]; if (!(m in meth)) continue
+        for (q = 1; q <= np; q++) { p = pp[q]; ok = ""; slow = ""; no = ""; seen = 0
+            for (i = 1; i <= nc; i++) { key = m SUBSEP p SUBSEP ca[i]; if (!(key in nk)) continue; seen = 1
+                if (fk[key] + 0 < nk[key]) no = no " " ca[i]
+                else if (tk[key] > SLOW) slow = slow sprintf(" %s (up to %.0f s)", ca[i], tk[key])
+                else ok = ok " " ca[i] }
+            if (!seen) continue
+            printf "- **%s, p = %s**: finishes everywhere within %d s at Ca%s;", m, p, SLOW, (ok == "" ? " –" : ok)
+            printf " finishes but slowly at Ca%s;", (slow == "" ? " –" : slow)
+            printf " does not always finish at Ca%s.\n", (no == "" ? " –" : no) } }
+    print ""
+    if (nb) {
+        print "## Runs that did not finish"
+        print ""
+        print "| method | p | Ca | Ω | H | outcome | reason | wall (s) |"
+        print "| --- | --- | --- | --- | --- | --- | --- | --- |"
+        for (i = 1; i <= nb; i++) print bad[i]
+        print ""
+    }
+    if (nanc) { print "## Files with NaN or Inf in /state (a bug)"; print nanl; print "" }
+}

@@ -1,0 +1,121 @@
+# study.mk: what the three studies under share/studies/ share (GNU make).
+#
+# A study's Makefile sets HERE (its own directory) and the list of its cases, then
+# includes this file.  A case is named by its parameters, key and value joined, the
+# pairs joined by '_':
+#
+#     ca0.15_om1.6667_h2_p8_tol1e-5_mimex4_n4
+#
+#     ca  capillary number            om  frequency Omega (0: steady shear)
+#     h   initial height (inf: --no-wall)  p   degree of the mesh
+#     tol --tol of shcap-step         m   --method of shcap-step
+#     n   periods (oscillating shear) te  final time (steady shear, om0)
+#
+# so one pattern rule runs any case, `make out/run/NAME.h5` runs one by hand, and the
+# name says what a file holds.  Every run is `shcap-mesh | shcap-step` into
+# out/run/NAME.h5; the solver writes NAME.h5.partial and renames it at the end, so a
+# failed or interrupted run is never taken as up to date.
+
+.DEFAULT_GOAL := all
+STUDIES   := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+TOP       := $(abspath $(STUDIES)/../..)
+
+# The tools: the repository's bin/ unless told otherwise (make SHCAP_BIN=/usr/local/bin).
+SHCAP_BIN ?= $(TOP)/bin
+MESH      = $(SHCAP_BIN)/shcap-mesh
+STEP      = $(SHCAP_BIN)/shcap-step
+MOMENTS   = $(SHCAP_BIN)/shcap-moments
+LAG       = $(SHCAP_BIN)/shcap-lag
+TOOLS     = $(MESH) $(STEP) $(MOMENTS) $(LAG)
+
+# One OpenMP thread per run: `make -j N` then runs N cases at once, one per core.
+THREADS   ?= 1
+OUT       ?= out
+GNUPLOT   ?= gnuplot
+GPDIR     := $(TOP)/share/gnuplot
+AWK       ?= awk
+# Slurm: `make slurm` writes $(OUT)/slurm/cases.list and $(OUT)/slurm/run.sbatch.
+SLURM_TIME      ?= 04:00:00
+SLURM_PARTITION ?=
+SLURM_EXTRA     ?=
+
+# $(call kv,KEY,NAME): the value of KEY in a case name.
+kv        = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
+# Options of shcap-mesh and shcap-step for a case name.
+mesh_args = -p $(call kv,p,$(1)) --height $(if $(filter inf,$(call kv,h,$(1))),2,$(call kv,h,$(1)))
+step_args = --ca $(call kv,ca,$(1)) \
+  $(if $(filter 0,$(call kv,om,$(1))),--t-end $(call kv,te,$(1)),--omega $(call kv,om,$(1)) --periods $(call kv,n,$(1))) \
+  --tol $(call kv,tol,$(1)) --method $(call kv,m,$(1)) $(if $(filter inf,$(call kv,h,$(1))),--no-wall)
+# $(call case,CA,OMEGA,H,P,TOL,METHOD,PERIODS,TEND): a case name (TEND only for OMEGA 0).
+case      = ca$(1)_om$(2)_h$(3)_p$(4)_tol$(5)_m$(6)_$(if $(filter 0,$(2)),te$(8),n$(7))
+
+.SUFFIXES:
+.DELETE_ON_ERROR:
+# Keep every run and every analysis: they are the expensive part and the record.
+.SECONDARY:
+
+# The tools are order-only prerequisites: a rebuilt tool does not make a finished run
+# out of date (delete the run, or out/, to redo it with the new tool).
+$(TOOLS):
+	@if [ "$(SHCAP_BIN)" = "$(TOP)/bin" ]; then \
+	  echo "$@ missing: building the tools (make -C $(TOP) all)"; $(MAKE) -C $(TOP) all; \
+	else echo "$@ missing: install shcap there, or give SHCAP_BIN=DIR with the tools" >&2; exit 1; fi
+
+# A run: mesh straight into the solver; its messages go to out/log/NAME.log and are
+# shown when it fails.
+$(OUT)/run/%.h5: | $(TOOLS)
+	@mkdir -p $(@D) $(OUT)/log
+	@echo "run $*"
+	@$(MESH) -q $(call mesh_args,$*) | \
+	  $(STEP) --threads $(THREADS) $(call step_args,$*) -o $@ - 2> $(OUT)/log/$*.log \
+	  || { cat $(OUT)/log/$*.log >&2; exit 1; }
+
+# Moments: the file (for shcap-lag) and the table (for plots) from one reading.
+$(OUT)/mom/%.h5: $(OUT)/run/%.h5
+	@mkdir -p $(@D) $(OUT)/tsv
+	$(MOMENTS) -q --tsv -o $@ $< > $(OUT)/tsv/$*.tsv.tmp
+	@mv $(OUT)/tsv/$*.tsv.tmp $(OUT)/tsv/$*.tsv
+$(OUT)/tsv/%.tsv: $(OUT)/mom/%.h5 ;
+
+# The scalar attributes of a group, as name<TAB>value lines (full precision).
+H5ATTRS   = sh $(STUDIES)/h5attrs.sh
+
+check-gnuplot:
+	@command -v $(GNUPLOT) >/dev/null 2>&1 || { \
+	  echo "gnuplot not found: the figures need it." >&2; \
+	  echo "  Debian/Ubuntu: apt-get install -y gnuplot-nox   (or: make GNUPLOT=/path/to/gnuplot)" >&2; \
+	  echo "  The tables and the report do not: make tables report" >&2; exit 1; }
+
+# `make slurm`: one array task per line of cases.list; each task runs plain make on
+# its case's final target, so the commands are those of the local rules, and a later
+# plain `make` here finds every case up to date and only assembles tables and figures.
+SLURM_DIR ?= $(OUT)/slurm
+slurm:
+	@mkdir -p $(SLURM_DIR)/log
+	@rm -f $(SLURM_DIR)/cases.list.tmp
+	@$(foreach t,$(SLURM_TARGETS),echo '$(t)' >> $(SLURM_DIR)/cases.list.tmp;)
+	@mv $(SLURM_DIR)/cases.list.tmp $(SLURM_DIR)/cases.list
+	@n=$$(wc -l < $(SLURM_DIR)/cases.list); \
+	{ echo '#!/bin/sh'; \
+	  echo '# Written by `make slurm` in $(CURDIR): one shcap case per array task.'; \
+	  echo '#SBATCH --job-name=shcap-$(notdir $(CURDIR))'; \
+	  echo "#SBATCH --array=1-$$n"; \
+	  echo '#SBATCH --ntasks=1'; \
+	  echo '#SBATCH --cpus-per-task=$(THREADS)'; \
+	  echo '#SBATCH --time=$(SLURM_TIME)'; \
+	  echo '#SBATCH --output=$(CURDIR)/$(SLURM_DIR)/log/%A_%a.log'; \
+	  $(if $(SLURM_PARTITION),echo '#SBATCH --partition=$(SLURM_PARTITION)';) \
+	  $(if $(SLURM_EXTRA),echo '#SBATCH $(SLURM_EXTRA)';) \
+	  echo 'set -e'; \
+	  echo 'cd $(CURDIR)'; \
+	  echo 'for t in $(notdir $(TOOLS)); do test -x $(SHCAP_BIN)/$$t || { echo "$(SHCAP_BIN)/$$t missing: build the tools before submitting" >&2; exit 1; }; done'; \
+	  echo 'target=$$(sed -n "$${SLURM_ARRAY_TASK_ID}p" $(SLURM_DIR)/cases.list)'; \
+	  echo 'test -n "$$target" || { echo "no case on line $$SLURM_ARRAY_TASK_ID" >&2; exit 1; }'; \
+	  echo 'echo "task $$SLURM_ARRAY_TASK_ID: $$target on $$(hostname)"'; \
+	  echo 'exec $(MAKE) --no-print-directory -f $(firstword $(MAKEFILE_LIST)) \'; \
+	  echo '  SHCAP_BIN=$(SHCAP_BIN) THREADS=$${SLURM_CPUS_PER_TASK:-$(THREADS)} $(SLURM_VARS) "$$target"'; \
+	} > $(SLURM_DIR)/run.sbatch
+	@echo "wrote $(SLURM_DIR)/run.sbatch ($$(wc -l < $(SLURM_DIR)/cases.list) tasks) and $(SLURM_DIR)/cases.list"
+	@echo "submit: sbatch $(SLURM_DIR)/run.sbatch   then, when all tasks are done: make $(SLURM_VARS)"
+
+.PHONY: check-gnuplot slurm
