@@ -120,6 +120,16 @@ check-valgrind:
 	OMP_NUM_THREADS=2 prove -j2 --exec 'sh tests/fuzz/valgrind.sh' \
 	  $(filter-out $(VALGRIND_SKIP:%=$(BUILD)/tests/%),$(UNIT)) $(REPLAY)
 
+# check-slurm: the studies' `make slurm` array job against a real single-node Slurm
+# (tests/slurm/run-slurm-test.sh): installs slurm-wlm and munge if missing, starts
+# munged, slurmctld and slurmd in a scratch directory, runs a 4-case study there with
+# sbatch and compares it with plain make, then stops them. Root only (else skipped).
+.PHONY: check-slurm
+check-slurm:
+	@$(MAKE) -s deps
+	@$(MAKE) all
+	SHCAP_BIN=$(CURDIR)/$(BIN) prove -v tests/slurm/run-slurm-test.sh
+
 # fuzz: libFuzzer (clang) on the readers of shcap files, tests/fuzz/fuzz-read.c, for
 # FUZZ_SECONDS in FUZZ_JOBS processes, from seeds written by the tools
 # (tests/fuzz/mkcorpus.sh), the regression inputs and what earlier runs kept
@@ -127,8 +137,9 @@ check-valgrind:
 # not stop the search, the run goes on past every crash and tests/fuzz/triage.sh sorts
 # the findings afterwards: faults in shcap's code fail `make fuzz` (minimise them with
 # build-fuzz/fuzz-read -minimize_crash=1 FILE, add them to tests/fuzz/regress/, where
-# make check replays them); faults inside libhdf5 are listed and kept in
-# build-fuzz/findings/hdf5/.
+# make check replays them; name them *.todo.* while their fix is pending, and the
+# triage counts faults at the same place as known); faults inside libhdf5 are listed
+# and kept in build-fuzz/findings/hdf5/.
 FUZZ_SECONDS = 60
 FUZZ_JOBS    = 2
 FUZZ_CC      = clang

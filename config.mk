@@ -20,7 +20,9 @@ PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 # of its own on Debian.
 HDF5_HL    = -lhdf5_hl
 
-CFLAGS    = -O2 -g -std=c11 -Wall -Wextra $(OPENMP)
+# -fno-math-errno: nothing reads errno after <math.h> calls, and it lets GCC vectorise
+# the sqrt of the Green's-function kernels.
+CFLAGS    = -O2 -g -std=c11 -Wall -Wextra -fno-math-errno $(OPENMP)
 CPPFLAGS  = -D_XOPEN_SOURCE=700 -DSHCAP_VERSION=\"$(VERSION)\" -Ilib $(PKG_CFLAGS)
 LDFLAGS   = $(OPENMP)
 LDLIBS    = $(HDF5_HL) $(PKG_LIBS) -lm

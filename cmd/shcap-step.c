@@ -265,12 +265,15 @@ int main(int argc, char **argv)
 	if (st == SHCAP_EUNSTABLE || st == SHCAP_EINTR) {
 		const char *keep = shcap_h5_tmpname(out);
 		fprintf(stderr, "%s: %s: %s\n", tool_name, o.out, shcap_errmsg());
-		if (keep && shcap_h5_flush(out) == 0) {
-			fprintf(stderr, "%s: %s: the %zu states up to t = %.6g are kept in %s%s\n",
-			        tool_name, o.out, rep.outputs, rep.t, keep,
-			        st == SHCAP_EINTR ? " (continue with --resume)" : "");
-			tool_keep(out);
-		}
+		if (!keep) /* standard output: nothing to keep */
+			return tool_exit_status(st);
+		int fst = shcap_h5_flush(out);
+		if (fst)
+			tool_die(fst, keep, NULL);
+		fprintf(stderr, "%s: %s: the %zu states up to t = %.6g are kept in %s%s\n",
+		        tool_name, o.out, rep.outputs, rep.t, keep,
+		        st == SHCAP_EINTR ? " (continue with --resume)" : "");
+		tool_keep(out);
 		return tool_exit_status(st);
 	}
 	if (st)

@@ -359,6 +359,8 @@ int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_p
 		return analyse_steady(s, r);
 
 	T = 2 * M_PI / om;
+	if (!isfinite(T)) /* a subnormal Omega (found by make fuzz) */
+		return shcap_error(SHCAP_EINVAL, "Omega = %g: the period 2 pi/Omega is not finite", om);
 	eps = 1e-9 * T;
 	r->period = T;
 	if ((s->n - 1) * T / (s->t[s->n - 1] - s->t[0]) < MIN_SPP)

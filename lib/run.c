@@ -71,9 +71,16 @@ int shcap_scene_read(shcap_h5 *f, struct shcap_run_params *par)
 		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown law '%s'", law);
 	else if (par->method < 0)
 		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown method '%s'", method);
-	else if (!(par->scene.ca > 0) || !(par->scene.omega >= 0) || !isfinite(par->scene.omega) ||
-	         !(par->t_end >= 0) || !(par->dt_out > 0) || !(par->tol > 0))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: a parameter is out of range");
+	else if (!(par->scene.ca > 0) || !isfinite(par->scene.ca))
+		st = shcap_error(SHCAP_EFORMAT, "/scene: ca = %g is not a positive number",
+		                 par->scene.ca);
+	else if (!(par->scene.omega >= 0) || !isfinite(par->scene.omega))
+		st = shcap_error(SHCAP_EFORMAT, "/scene: omega = %g is not a finite number >= 0",
+		                 par->scene.omega);
+	else if (!(par->t_end >= 0) || !isfinite(par->t_end) || !(par->dt_out > 0) ||
+	         !(par->tol > 0))
+		st = shcap_error(SHCAP_EFORMAT, "/scene: t_end = %g, dt_out = %g or tol = %g is "
+		                 "out of range", par->t_end, par->dt_out, par->tol);
 done:
 	free(law);
 	free(method);

@@ -79,6 +79,7 @@ step "--max-top-energy: $r 1e-16 to 1, got 'nan'" --ca 0.1 --max-top-energy nan
 # five periods past any --t-end, a tiny --dt-out asks for more states than a disk holds
 step "5 periods at --omega 1e-300 end at t = 3.14159e+301, beyond 1e+07" \
 	--ca 0.1 --omega 1e-300
+step "--omega: $r 0 to 1000, got '1e-310'" --ca 0.1 --omega 1e-310
 step "2 periods at --omega 1e-06 end at t = 1.25664e+07, beyond 1e+07" \
 	--ca 0.1 --omega 1e-6 --periods 2
 step "--dt-out 1e-09 up to t = 1e+07 would store 1e+16 states, more than 1e+06" \

@@ -1,10 +1,14 @@
 # shcap.gp: the look of the shcap study figures (gnuplot 5).  Loaded by each figure
 # script, which is called as
 #   gnuplot -e "dir='RESULTS'; out='RESULTS/fig.png'; style='share/gnuplot/shcap.gp'" fig.gp
-# Small PNGs: cairo, 8 colours, no transparency.
+# Small PNGs: cairo when gnuplot has it, plain png otherwise.
 if (!exists("width"))  width = 800
 if (!exists("height")) height = 560
-set terminal pngcairo size width, height font "sans,10" linewidth 1.5 noenhanced
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
+    set terminal pngcairo size width, height font "sans,10" linewidth 1.5 noenhanced
+} else {
+    set terminal png size width, height noenhanced
+}
 set output out
 set datafile separator "\t"
 set datafile missing "nan"
