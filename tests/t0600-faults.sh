@@ -199,7 +199,10 @@ none "shcap-moments of a busy partial" out.h5 out.h5.partial
 
 # ---- shcap-step killed during its very first output, and right after it ----
 export HDF5_USE_FILE_LOCKING=FALSE # to count the states of a partial its writer holds
-"$step" -q $SCENE -o first.h5 m.h5 2>/dev/null & pid=$!
+# p = 16: the implicit method's set-up (3p evaluations, over a second) comes between
+# the creation of the partial file and its first state, so the kill lands there
+"$mesh" -q -p 16 -o m16.h5
+"$step" -q $SCENE -o first.h5 m16.h5 2>/dev/null & pid=$!
 i=0; while [ ! -e first.h5.partial ] && [ $i -lt 500 ]; do sleep 0.01; i=$((i + 1)); done
 sleep 0.1
 k=$(states first.h5.partial)

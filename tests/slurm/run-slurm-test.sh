@@ -176,9 +176,10 @@ else
 	bail "every task finished within $JOB_WAIT s" "$left"
 fi
 
-# ---- the results: present, and equal to the local ones (all but /run, whose
-# wall_seconds and the like differ, and the root's history) ----
-logs=
+# ---- the results: present, and equal to the local ones: every group, /mesh, /scene
+# and /state with their attributes by h5diff, /run's attributes but wall_seconds; the
+# root's history (it has the date) and /run@wall_seconds legitimately differ ----
+attrs() { sh "$top/share/studies/h5attrs.sh" "$1" /run | grep -v '^wall_seconds'; }
 for k in 1 2 3 4; do
 	case=$(sed -n "${k}p" out/slurm/cases.list)
 	log=out/slurm/log/${jobid}_$k.log
@@ -186,12 +187,18 @@ for k in 1 2 3 4; do
 		nok "task $k: $case exists" "$( [ -f "$log" ] && tail -n 10 "$log" || echo "no log $log")"
 		continue
 	fi
-	d=$(h5diff --exclude-path /run "local/$case" "$case" 2>&1); r=$?
-	d2=$(for g in /mesh /scene /state; do h5diff "local/$case" "$case" $g $g 2>&1 || echo "differ: $g"; done)
-	if [ $r -eq 0 ] && [ -z "$d2" ] && grep -q "task $k: $case" "$log" 2>/dev/null; then
+	d=
+	[ "$(h5ls "local/$case")" = "$(h5ls "$case")" ] || d="groups differ: $(h5ls "$case" | tr '\n' ' ')"
+	for g in /mesh /scene /state; do
+		h5diff "local/$case" "$case" $g $g >/dev/null 2>&1 ||
+			d="$d $g differs: $(h5diff "local/$case" "$case" $g $g 2>&1 | head -n 5)"
+	done
+	[ "$(attrs "local/$case")" = "$(attrs "$case")" ] && [ -n "$(attrs "$case")" ] ||
+		d="$d /run differs: $(attrs "$case" | tr '\t\n' '= ')"
+	if [ -z "$d" ] && grep -q "task $k: $case" "$log" 2>/dev/null; then
 		ok "task $k: $case exists and equals the local run"
 	else
-		nok "task $k: $case exists and equals the local run" "$d" "$d2" "$(tail -n 5 "$log" 2>&1)"
+		nok "task $k: $case exists and equals the local run" "$d" "$(tail -n 5 "$log" 2>&1)"
 	fi
 done
 note "timings: install $t_install s, start-up $t_start s, jobs $t_jobs s"

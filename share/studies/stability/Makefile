@@ -18,7 +18,6 @@ include $(HERE)/../study.mk
 
 GRID    ?= subset
 RESULTS ?= results$(if $(filter full,$(GRID)),-full)
-TIMEOUT ?= 900
 TOL     ?= 1e-5
 NPER    ?= 1
 TE      ?= 4
@@ -26,10 +25,13 @@ TE      ?= 4
 CA_S  = 0.005 0.01 0.03 0.15 0.6 1.2
 OM_S  = 0 0.5 1.6667 10
 H_S   = 1.2 1.5 3 inf
+# TIMEOUT: seconds of wall time a case may take before timeout(1) stops it.
 ifeq ($(GRID),full)
+TIMEOUT  ?= 3600
 P_S      ?= 8 16 24
 METHOD_S ?= imex4 imex3 imex2 rkf45 rkck rk8pd
 else
+TIMEOUT  ?= 300
 P_S      ?= 8
 METHOD_S ?= imex4 rkf45
 endif
