@@ -62,13 +62,43 @@ $(TOOLS):
 	else echo "$@ missing: install shcap there, or give SHCAP_BIN=DIR with the tools" >&2; exit 1; fi
 
 # A run: mesh straight into the solver; its messages go to out/log/NAME.log and are
-# shown when it fails.
+# shown when it fails.  A NAME.h5.partial left by an interrupted or killed run (a
+# Slurm time limit, ^C) is continued with --resume, which gives the same states bit
+# for bit; one left by a detected instability (exit status 3) is not run again, so a
+# deterministic failure costs nothing the next time: remove it to retry.
 $(OUT)/run/%.h5: | $(TOOLS)
 	@mkdir -p $(@D) $(OUT)/log
-	@echo "run $*"
-	@$(MESH) -q $(call mesh_args,$*) | \
-	  $(STEP) --threads $(THREADS) $(call step_args,$*) -o $@ - 2> $(OUT)/log/$*.log \
-	  || { cat $(OUT)/log/$*.log >&2; exit 1; }
+	@if [ -f $@.partial ]; then \
+	  st=$$($(H5ATTRS) $@.partial /run | $(AWK) -F'\t' '$$1 == "status" { print $$2 }'); \
+	  case "$$st" in "numerical instability"*) \
+	    echo "$*: stopped before, $$st (remove $@.partial to run it again)" >&2; exit 1;; esac; \
+	  echo "resume $*"; \
+	  $(STEP) --resume --threads $(THREADS) $(call step_args,$*) -o $@ < /dev/null 2>> $(OUT)/log/$*.log; \
+	  rc=$$?; [ $$rc = 0 ] && exit 0; \
+	  if [ $$rc != 1 ]; then cat $(OUT)/log/$*.log >&2; exit 1; fi; \
+	  echo "$*: cannot resume (see $(OUT)/log/$*.log), running it afresh" >&2; \
+	  rm -f $@.partial; \
+	  $(MESH) -q $(call mesh_args,$*) | \
+	      $(STEP) --threads $(THREADS) $(call step_args,$*) -o $@ - 2> $(OUT)/log/$*.log \
+	      || { cat $(OUT)/log/$*.log >&2; exit 1; }; \
+	else \
+	  echo "run $*"; \
+	  $(MESH) -q $(call mesh_args,$*) | \
+	    $(STEP) --threads $(THREADS) $(call step_args,$*) -o $@ - 2> $(OUT)/log/$*.log \
+	    || { cat $(OUT)/log/$*.log >&2; exit 1; }; \
+	fi
+
+# $(call failures,CASES,FILE): FILE lists "case<TAB>status" for each case whose run
+# is missing or did not finish (from NAME.h5.partial); rewritten only when it changes,
+# so that what depends on it is not remade for nothing.
+define failures
+@mkdir -p $(dir $(2))
+@for c in $(1); do [ -f $(OUT)/run/$$c.h5 ] && continue; \
+	  if [ -f $(OUT)/run/$$c.h5.partial ]; then \
+	    st=$$($(H5ATTRS) $(OUT)/run/$$c.h5.partial /run | $(AWK) -F'\t' '$$1 == "status" { print $$2 }'); \
+	  else st="not run"; fi; printf '%s\t%s\n' $$c "$${st:-running}"; done > $(2).tmp
+@if cmp -s $(2).tmp $(2); then rm -f $(2).tmp; else mv $(2).tmp $(2); fi
+endef
 
 # Moments: the file (for shcap-lag) and the table (for plots) from one reading.
 $(OUT)/mom/%.h5: $(OUT)/run/%.h5

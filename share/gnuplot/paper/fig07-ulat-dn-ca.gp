@@ -13,7 +13,7 @@ set key top right
 sel(h) = (near(column(C_OM), 1.6667) && near(column(C_H), h)) ? column(C_CA) : NaN
 do for [h in "1.5 2 3"] {
     set title "H = " . h
-    plot f u (sel(h + 0)):C_ULAT smooth unique w lp ls 1 t "U_lat", \
-         f u (sel(h + 0)):C_DN axes x1y2 smooth unique w lp ls 2 t "ΔN"
+    plot f u (sel(h + 0)):C_ULAT w lp ls 1 t "U_lat", \
+         f u (sel(h + 0)):C_DN axes x1y2 w lp ls 2 t "ΔN"
 }
 unset multiplot

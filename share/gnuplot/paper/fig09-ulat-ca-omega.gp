@@ -12,9 +12,9 @@ set xlabel "Ca"
 set ylabel "mean U_lat/(a γ̇max)"
 set key top left
 sel(w) = (near(column(C_OM), w) && near(column(C_H), 2)) ? column(C_CA) : NaN
-plot f u (sel(0.5)):C_ULAT smooth unique w lp ls 1 t "Ω = 0.5", \
-     f u (sel(1.6667)):C_ULAT smooth unique w lp ls 2 t "Ω = 5/3", \
-     f u (sel(3)):C_ULAT smooth unique w lp ls 3 t "Ω = 3"
+plot f u (sel(0.5)):C_ULAT w lp ls 1 t "Ω = 0.5", \
+     f u (sel(1.6667)):C_ULAT w lp ls 2 t "Ω = 5/3", \
+     f u (sel(3)):C_ULAT w lp ls 3 t "Ω = 3"
 unset logscale x
 set title "(b) optimal capillary number"
 set xlabel "1/Ω"; set ylabel "Ca_opt"

@@ -13,7 +13,7 @@ set key top right
 sel(w) = (near(column(C_OM), w) && near(column(C_H), 2)) ? column(C_CA) : NaN
 do for [w in "0.5 3"] {
     set title "Ω = " . w . ", H = 2"
-    plot f u (sel(w + 0)):C_ULAT smooth unique w lp ls 1 t "U_lat", \
-         f u (sel(w + 0)):C_DN axes x1y2 smooth unique w lp ls 2 t "ΔN"
+    plot f u (sel(w + 0)):C_ULAT w lp ls 1 t "U_lat", \
+         f u (sel(w + 0)):C_DN axes x1y2 w lp ls 2 t "ΔN"
 }
 unset multiplot

@@ -9,7 +9,7 @@ set key top left
 set xrange [0.02:2]
 set yrange [0.04:0.5]
 sel(h) = (near(column(C_OM), 1.6667) && near(column(C_H), h)) ? column(C_CA) : NaN
-plot f u (sel(1.5)):C_DPK smooth unique w lp ls 1 t "H = 1.5", \
-     f u (sel(2)):C_DPK smooth unique w lp ls 2 t "H = 2", \
-     f u (sel(3)):C_DPK smooth unique w lp ls 3 t "H = 3", \
+plot f u (sel(1.5)):C_DPK w lp ls 1 t "H = 1.5", \
+     f u (sel(2)):C_DPK w lp ls 2 t "H = 2", \
+     f u (sel(3)):C_DPK w lp ls 3 t "H = 3", \
      25. / 12 * x w l ls 9 t "(25/12) Ca", 0.3 w l ls 9 dt 2 t "0.3"

@@ -44,16 +44,22 @@ ROWS  = $(CASES:%=$(OUT)/row/%.tsv)
 SLURM_TARGETS = $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/mom/%.h5)
 
 
-.PHONY: cases all space time front runs tables figures report clean distclean list
-all: tables figures report
+.PHONY: rows cases all results space time front runs tables figures report clean distclean list FORCE
+# Every case (going on past failures), then the table of those that finished; the
+# others are listed with their reason in results/failed.tsv.
+all:
+	@$(MAKE) --no-print-directory -k rows || echo "some runs did not finish: see $(RESULTS)/failed.tsv" >&2
+	@$(MAKE) --no-print-directory results
+results: tables figures report
+rows: $(ROWS)
 space: $(SPACE:%=$(OUT)/row/%.tsv)
 time:  $(TIME:%=$(OUT)/row/%.tsv)
 front: $(FRONT:%=$(OUT)/row/%.tsv)
 runs:  $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/run/%.h5)
 # The cases without the reference, cheapest degrees first.
 cases: $(foreach p,6 8 10 12 16,$(filter %.h5,$(foreach c,$(CASES),$(if $(filter p$(p),$(subst _, ,$(c))),$(OUT)/mom/$(c).h5))))
-tables: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv
-figures: $(RESULTS)/error-vs-time.png
+tables: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv
+figures: $(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png
 report: $(RESULTS)/README-snippet.md
 list:
 	@for c in $(REF) $(CASES); do echo $$c; done
@@ -78,10 +84,13 @@ $(OUT)/row/%.tsv: $(OUT)/mom/%.h5 $(OUT)/ref/lag.tsv $(OUT)/ref/x.txt $(HERE)/ro
 	@rm -f $@.lag $@.x $@.run
 	@mv $@.tmp $@
 
-$(RESULTS)/convergence.tsv: $(ROWS)
+$(RESULTS)/failed.tsv: FORCE
+	$(call failures,$(CASES),$@)
+
+$(RESULTS)/convergence.tsv: $(wildcard $(ROWS))
 	@mkdir -p $(@D)
 	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\n'; \
-	  cat $(ROWS) | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
+	  cat $(wildcard $(ROWS)) /dev/null | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
@@ -90,15 +99,19 @@ $(RESULTS)/recommended.tsv: $(RESULTS)/convergence.tsv $(HERE)/recommend.awk
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
-$(RESULTS)/error-vs-time.png: $(RESULTS)/convergence.tsv $(GPDIR)/convergence/error-vs-time.gp $(GPDIR)/shcap.gp | check-gnuplot
+$(RESULTS)/series.tsv: $(RESULTS)/convergence.tsv
 	@$(AWK) -F'\t' -v OFS='\t' 'NR > 1 { k = $$4 " p=" $$2; if (!(k in s)) { s[k] = ++n; key[n] = k } \
 	  line[k] = line[k] $$0 "\n" } END { for (i = 1; i <= n; i++) printf "%s\n%s\n\n", key[i], line[key[i]] }' \
-	  $< > $(RESULTS)/series.tsv.tmp
-	@mv $(RESULTS)/series.tsv.tmp $(RESULTS)/series.tsv
-	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(GPDIR)/convergence/error-vs-time.gp
+	  $< > $@.tmp
+	@mv $@.tmp $@
+
+# The same errors against wall time (x column 5) and against evaluations (column 8).
+$(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png: $(RESULTS)/error-vs-%.png: \
+    $(RESULTS)/series.tsv $(GPDIR)/convergence/error-vs-time.gp $(GPDIR)/shcap.gp | check-gnuplot
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'; x='$*'" $(GPDIR)/convergence/error-vs-time.gp
 	@echo "wrote $@"
 
-$(RESULTS)/README-snippet.md: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(HERE)/snippet.sh
+$(RESULTS)/README-snippet.md: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv $(HERE)/snippet.sh
 	@sh $(HERE)/snippet.sh $(RESULTS) "$(REF)" > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"

@@ -18,12 +18,16 @@ the reference's.  Times are one thread of this 2-core machine
 
 ![error against wall time](share/studies/convergence/results/error-vs-time.png)
 
-Cheapest settings that keep all four errors within the accuracy:
+(The same against evaluations: \`share/studies/convergence/results/error-vs-evals.png\`.)
 
-| accuracy | p | --tol | --method | wall time (s) | evaluations | largest error |
-| --- | --- | --- | --- | --- | --- | --- |
+Cheapest settings that keep all four errors within the accuracy, by wall time and by
+evaluations (the machine was shared while the study ran, so wall times carry some
+noise; the evaluations do not):
+
+| accuracy | p | --tol | --method | wall time (s) | evaluations | largest error | cheapest by |
+| --- | --- | --- | --- | --- | --- | --- | --- |
 EOF2
-awk -F'\t' 'NR > 1 && $9 == "wall time" { printf "| %s | %s | %s | %s | %.1f | %s | %.2g |\n", $1, $2, $3, $4, $5, $6, $7 }' "$A"
+awk -F'\t' 'NR > 1 { if ($2 == "–") printf "| %s | none of the runs | | | | | | |\n", $1; else printf "| %s | %s | %s | %s | %.1f | %s | %.2g | %s |\n", $1, $2, $3, $4, $5, $6, $7, $9 }' "$A"
 cat <<EOF2
 
 The runs along the imex4 front (all errors, as fractions):
@@ -45,3 +49,8 @@ awk -F'\t' 'NR > 1 && $2 == 12 { m[$4] = 1; t[$3] = 1; v[$3, $4] = sprintf("%.1e
           split("1e-3 1e-4 1e-5 1e-6 1e-7 1e-8", ts, " ")
           for (j = 1; j <= 6; j++) { if (!(ts[j] in t)) continue; printf "| %s |", ts[j]
               for (i = 1; i <= nm; i++) printf " %s |", ((ts[j], mm[i]) in v) ? v[ts[j], mm[i]] : "–"; printf "\n" } }' "$T"
+F=$R/failed.tsv
+if [ -s "$F" ]; then
+    printf '\nRuns of the design that did not finish (left out above):\n\n'
+    awk -F'\t' '{ n = split($1, w, "_"); printf "- p = %s, %s, --method %s: %s\n", substr(w[4], 2), w[5], substr(w[6], 2), $2 }' "$F"
+fi

@@ -17,9 +17,9 @@ METHOD ?= imex4
 OM53    = 1.6667
 
 ifeq ($(SET),quick)
-# p = 8 and tol 1e-4: about 1e-3 of the reference in D_peak and phase lag, 1e-2 in the
-# mean migration (share/studies/convergence); steps are then set by the 40 outputs a
-# period.  Four periods, the first one skipped as transient.
+# p = 8 and tol 1e-4 (share/studies/convergence, at Ca = 0.15): relative errors 1.4e-3
+# in D_peak, 4e-3 in the phase lag, 4e-4 in the mean migration; the steps are then set
+# by the 40 outputs a period, not by the tolerance.  Four periods, the first skipped.
 P      ?= 8
 TOL    ?= 1e-4
 NPER   ?= 4
@@ -35,8 +35,9 @@ CA_OM3    ?= 0.03 0.05 0.075 0.1 0.15 0.2 0.3 0.6
 OM_SWEEP  ?= 0 0.5 1 1.6667 2 3 3.3333 5
 H_WALL    ?= 1.5 2 2.5 3 4 inf
 else
-# The full study: p = 12, tol 1e-5 (share/studies/convergence: errors ~1e-4, well
-# below what a plot resolves); six periods, two skipped.
+# The full study: p = 12, tol 1e-5 (share/studies/convergence: relative errors 1.6e-4
+# in D_peak, 6e-4 in the phase lag, 5e-4 in the mean migration, below what a plot
+# resolves); six periods, two skipped.  116 runs, about 3.5 hours on one core.
 P      ?= 12
 TOL    ?= 1e-5
 NPER   ?= 6
@@ -73,7 +74,8 @@ CASES     = $(sort $(CASES_CA) $(CASES_OMC) $(CASES_OM) $(CASES_H) $(CASES_TS))
 RUNS      = $(CASES:%=$(OUT)/run/%.h5)
 LAGDIR    = $(OUT)/lag-skip$(SKIP)
 LAGS      = $(CASES:%=$(LAGDIR)/%.tsv)
-TABLES    = $(addprefix $(RESULTS)/,cases.tsv series.tsv ca-opt.tsv summary.tsv)
+TABLES    = $(addprefix $(RESULTS)/,cases.tsv by-omega.tsv by-height.tsv series.tsv ca-opt.tsv \
+            summary.tsv failed.tsv)
 FIGS      = $(addprefix $(RESULTS)/,fig02-trajectories.png fig03-migration-time.png \
             fig04-velocities.png fig05-ulat-ca.png fig06-ulat-dn-time.png \
             fig07-ulat-dn-ca.png fig08-ulat-omega.png fig09-ulat-ca-omega.png \
@@ -83,8 +85,13 @@ SLURM_TARGETS = $(LAGS)
 SLURM_VARS    = SET=$(SET)
 SLURM_DIR     = $(OUT)/slurm-$(SET)
 
-.PHONY: all quick runs lags tables figures report clean distclean list
-all: tables figures report
+.PHONY: all results quick runs lags tables figures report clean distclean list FORCE
+# Every case (going on past failures), then what can be made from the cases that
+# finished; the report lists those that did not (results-$(SET)/failed.tsv).
+all:
+	@$(MAKE) --no-print-directory -k lags || echo "some runs did not finish: see $(RESULTS)/failed.tsv" >&2
+	@$(MAKE) --no-print-directory results
+results: tables figures report
 
 quick:
 	@$(MAKE) --no-print-directory SET=quick all
@@ -106,19 +113,33 @@ $(LAGDIR)/%.tsv: $(OUT)/mom/%.h5
 	@mv $@.tmp $@
 
 # cases.tsv: every case of the set; series.tsv: the time series of the figures.
-$(RESULTS)/cases.tsv: $(LAGS)
+$(RESULTS)/failed.tsv: FORCE
+	$(call failures,$(CASES),$@)
+
+$(RESULTS)/cases.tsv: $(wildcard $(LAGS))
 	@mkdir -p $(@D)
 	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\n'; \
-	  cat $(LAGS) | $(AWK) -F'\t' -v OFS='\t' '{ w = ($$1 ~ /_hinf_/) ? 0 : 1; \
+	  cat $(wildcard $(LAGS)) /dev/null | $(AWK) -F'\t' -v OFS='\t' '{ w = ($$1 ~ /_hinf_/) ? 0 : 1; \
 	    h = w ? $$4 : "inf"; print $$1, $$2, $$3, h, w, "$(P)", "$(TOL)", "$(METHOD)", \
 	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
-$(RESULTS)/series.tsv: $(CASES_TS:%=$(OUT)/mom/%.h5) $(HERE)/series.awk
+# cases.tsv sorted so that a curve over Omega (Ca and H fixed) or over the height (Ca and
+# Omega fixed; unbounded first) is one run of consecutive lines, for gnuplot.
+TAB := $(shell printf '\t')
+$(RESULTS)/by-omega.tsv: $(RESULTS)/cases.tsv
+	@{ head -n 1 $<; tail -n +2 $< | sort -t '$(TAB)' -k2,2g -k4,4g -k3,3g; } > $@.tmp
+	@mv $@.tmp $@
+$(RESULTS)/by-height.tsv: $(RESULTS)/cases.tsv
+	@{ head -n 1 $<; tail -n +2 $< | sort -t '$(TAB)' -k2,2g -k3,3g -k5,5g -k4,4gr; } > $@.tmp
+	@mv $@.tmp $@
+
+$(RESULTS)/series.tsv: $(wildcard $(CASES_TS:%=$(OUT)/mom/%.h5)) $(HERE)/series.awk
 	@mkdir -p $(@D)
 	@for s in $(SERIES); do \
 	  c=$$(echo $$s | sed 's/$$/_p$(P)_tol$(TOL)_m$(METHOD)_n$(NPER)/'); \
+	  [ -f $(OUT)/tsv/$$c.tsv ] || continue; \
 	  $(AWK) -v label=$$s -v skip=$(SKIP) -f $(HERE)/series.awk $(OUT)/tsv/$$c.tsv; \
 	done > $@.tmp
 	@mv $@.tmp $@

@@ -176,6 +176,18 @@ awk -F'\t' -v w=$W 'NR > 1 && ($3 - w) ^ 2 < 1e-10 && $5 == 1 && ($4 == 1.5 || $
                   f(d[k, 1.5], "%.4f"), f(d[k, 2], "%.4f"), f(d[k, 3], "%.4f"),
                   f(l[k, 1.5], "%.3f"), f(l[k, 2], "%.3f"), f(l[k, 3], "%.3f") } }' "$C"
 
+F=$R/failed.tsv
+if [ -s "$F" ]; then
+    cat <<EOF
+
+## Runs that did not finish (left out of every table and figure)
+
+| case | why (/run@status) |
+| --- | --- |
+EOF
+    awk -F'\t' '{ printf "| %s | %s |\n", $1, $2 }' "$F"
+fi
+
 cat <<EOF
 
 ## Figures
