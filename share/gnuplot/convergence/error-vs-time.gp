@@ -13,15 +13,16 @@ set format y "1e%T"
 if (!exists("x")) x = "time"
 xc = (x eq "evals") ? 8 : 5
 set xlabel (x eq "evals") ? "velocity evaluations (/run@rhs_evals)" : "wall time (s, one thread, /run@wall_seconds)"
-set key bottom left font ",8" spacing 0.9 noenhanced
+set key top right font ",8" spacing 0.9 noenhanced
 set title "D̂_peak"
 set ylabel "relative error"
 plot for [i = 0:nb - 1] f index i u xc:12 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) title columnheader(1)
+unset key
 set title "phase lag"
-plot for [i = 0:nb - 1] f index i u xc:13 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) not
+plot for [i = 0:nb - 1] f index i u xc:13 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) title columnheader(1)
 set title "mean U_lat"
-plot for [i = 0:nb - 1] f index i u xc:14 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) not
+plot for [i = 0:nb - 1] f index i u xc:14 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) title columnheader(1)
 set title "final shape"
 set ylabel "RMS position error (a)"
-plot for [i = 0:nb - 1] f index i u xc:15 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) not
+plot for [i = 0:nb - 1] f index i u xc:15 w lp ls (i % 5 + 1) lc (i + 1) pt (i + 4) title columnheader(1)
 unset multiplot
