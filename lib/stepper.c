@@ -209,6 +209,10 @@ static int advance_gsl(shcap_stepper *st, double *t, double t1, double *x, doubl
 			return shcap_error(SHCAP_EUNSTABLE, "unstable at t = %.6g: %s", t_old,
 			                   st->rhs_status ? st->rhs_msg : gsl_strerror(s));
 		}
+		/* GSL lands a hair short of t1 when the step equals t1 - t up to rounding:
+		 * that is t1 (a sliver step of 1e-17 would follow otherwise) */
+		if (*t < t1 && t1 - *t <= 1e-12 * fmax(1, fabs(t1)))
+			*t = t1;
 		r = check_step(st, t_old, t, x, *t - t_old);
 		if (*t >= t1) /* the last step was clipped to land on t1: keep the pace */
 			*h = fmax(*h, h_old);
@@ -288,6 +292,9 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 
 	while (*t < t1 && !r) {
 		double dt = fmin(*h, t1 - *t), err, fac;
+
+		if (t1 - (*t + dt) <= 1e-12 * fmax(1, fabs(t1))) /* no sliver step after this */
+			dt = t1 - *t;
 
 		if (!have_k0) {
 			if ((s = shcap_rotation_of(st->p, x, R)) ||

@@ -20,14 +20,18 @@ the reference's.  Times are one thread of this 2-core machine
 
 (The same against evaluations: \`share/studies/convergence/results/error-vs-evals.png\`.)
 
-Cheapest settings that keep all four errors within the accuracy, by wall time and by
-evaluations (the machine was shared while the study ran, so wall times carry some
-noise; the evaluations do not):
+Cheapest settings that keep all four errors within the accuracy.  The machine was
+shared with other jobs while the study ran (load 2-8 on 2 cores), so single wall
+times are noisy; the first line of each accuracy ranks by the evaluations times the
+median time of one evaluation at that degree, the second by the measured wall time:
 
-| accuracy | p | --tol | --method | wall time (s) | evaluations | largest error | cheapest by |
-| --- | --- | --- | --- | --- | --- | --- | --- |
+| accuracy | p | --tol | --method | evaluations | cost (s) | wall time (s) | largest error | ranked by |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF2
-awk -F'\t' 'NR > 1 { if ($2 == "–") printf "| %s | none of the runs | | | | | | |\n", $1; else printf "| %s | %s | %s | %s | %.1f | %s | %.2g | %s |\n", $1, $2, $3, $4, $5, $6, $7, $9 }' "$A"
+awk -F'\t' 'NR > 1 && $1 !~ /^#/ { if ($2 == "–") printf "| %s | none of the runs | | | | | | | |\n", $1
+    else printf "| %s | %s | %s | %s | %s | %.1f | %.1f | %.2g | %s |\n", $1, $2, $3, $4, $6, $10, $5, $7, $9 }' "$A"
+printf '\nMedian wall time of one velocity evaluation (one thread, as measured here):'
+awk -F'\t' '$1 == "#" { printf " %s %.1f ms;", $2, 1000 * $4 }' "$A" | sed 's/;$/./'
 cat <<EOF2
 
 The runs along the imex4 front (all errors, as fractions):

@@ -44,7 +44,7 @@ SLURM_VARS    = GRID=$(GRID) TIMEOUT=$(TIMEOUT)
 SLURM_DIR     = $(OUT)/slurm-$(GRID)
 SLURM_TIME    = $(shell echo $$(( ($(TIMEOUT) + 120) / 60 )))
 
-.PHONY: all records tables figures report clean distclean list
+.PHONY: all records refresh tables figures report clean distclean list
 all: tables figures report
 records: $(RECS)
 tables: $(RESULTS)/stability.tsv
@@ -65,6 +65,13 @@ $(OUT)/rec/%.tsv: | $(TOOLS)
 	  -o $(OUT)/run/$*.h5 $(OUT)/run/$*.mesh.h5 2> $(OUT)/log/$*.log; rc=$$?; \
 	e=$$(date +%s.%N); rm -f $(OUT)/run/$*.mesh.h5; \
 	sh $(HERE)/record.sh $* $$rc $$(echo "$$e - $$s" | bc) $(OUT)/run/$*.h5 $(TIMEOUT) > $@.tmp && mv $@.tmp $@
+
+# Re-read every existing record's files (after a change to record.sh) without running
+# the cases again: the exit status and the elapsed time come from the old record.
+refresh:
+	@for r in $(wildcard $(RECS)); do n=$$(basename $$r .tsv); \
+	  set -- $$(cut -f 8,16 $$r); \
+	  sh $(HERE)/record.sh $$n $$1 $$2 $(OUT)/run/$$n.h5 $(TIMEOUT) > $$r.tmp && mv $$r.tmp $$r; done
 
 $(RESULTS)/stability.tsv: $(RECS)
 	@mkdir -p $(@D)

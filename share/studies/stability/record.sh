@@ -14,7 +14,9 @@ if [ -n "$file" ]; then
     run=$(sh "$dir/../h5attrs.sh" "$file" /run)
     scene=$(sh "$dir/../h5attrs.sh" "$file" /scene)
     # NaN or Inf anywhere in the stored states (a valid file has none).
-    nan=$(h5dump -d /state/x -d /state/u -d /state/t "$file" 2>/dev/null | grep -ciE 'nan|inf([^o]|$)')
+    # (the header lines name the file, which may contain "inf": only data lines count)
+    nan=$(h5dump -d /state/x -d /state/u -d /state/t "$file" 2>/dev/null |
+          grep -v -e '^HDF5 ' -e 'DATASET ' | grep -ciE 'nan|inf')
 else
     run=; scene=; nan=0
 fi

@@ -9,7 +9,8 @@ NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     cnt[m, o]++; tot[m]++; all[o]++
     key = m SUBSEP p SUBSEP a
     nk[key]++; if (o == "finished") fk[key]++
-    el = $c["elapsed"] + 0; if (el > tk[key]) tk[key] = el
+    el = $c["elapsed"] + 0; if (o == "finished" && el > tk[key]) tk[key] = el
+    ev = $c["rhs_evals"] + 0; if (o == "finished" && ev > vk[key]) vk[key] = ev
     if (o == "finished") {
         d = $c["volume_drift"] + 0; if (d > dk[key]) dk[key] = d
         te = $c["top_energy"] + 0; if (te > ek[key]) ek[key] = te
@@ -19,6 +20,7 @@ NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     kh = m SUBSEP p SUBSEP h; nh[kh]++; if (o == "finished") fh[kh]++
     kw = m SUBSEP p SUBSEP w; nw[kw]++; if (o == "finished") fw[kw]++
     if ($c["nan_values"] + 0 > 0) { nanc++; nanl = nanl "\n- " $c["case"] }
+    if (o != "finished") fl[key] = fl[key] sprintf("%s H %s Ω %s", (fl[key] == "" ? "" : ","), h, w) " " (o == "stopped" ? "stopped" : o)
     if (o != "finished") bad[++nb] = sprintf("| %s | %s | %s | %s | %s | %s | %s | %.1f |", m, p, $c["ca"], w, h, o, $c["reason"], el)
 }
 function cell(f, t) { return (f + 0) "/" t }
@@ -34,7 +36,7 @@ END {
     print "\n"
     print "## Finished runs by capillary number"
     print ""
-    print "Each cell: finished/cases over Ω and H, then the longest wall time (s) among them."
+    print "Each cell: finished/cases over Ω and H, then the longest wall time (s) and the most velocity evaluations among the finished ones."
     print ""
     nc = 0; for (a in cas) ca[++nc] = a + 0
     for (i = 2; i <= nc; i++) for (j = i; j > 1 && ca[j] < ca[j - 1]; j--) { t = ca[j]; ca[j] = ca[j - 1]; ca[j - 1] = t }
@@ -47,7 +49,7 @@ END {
             line = sprintf("| %s | %s |", m, p); any = 0
             for (i = 1; i <= nc; i++) { key = m SUBSEP p SUBSEP ca[i]
                 if (!(key in nk)) { line = line " – |"; continue }
-                any = 1; line = line sprintf(" %s, %.0f s |", cell(fk[key], nk[key]), tk[key]) }
+                any = 1; line = line sprintf(" %s, %.0f s, %d ev |", cell(fk[key], nk[key]), tk[key], vk[key]) }
             if (any) print line } }
     print ""
     print "## Finished runs by wall distance and by frequency"
@@ -72,13 +74,13 @@ END {
     for (k = 1; k <= 6; k++) { m = ML[k]; if (!(m in meth)) continue
         for (q = 1; q <= np; q++) { p = pp[q]; ok = ""; slow = ""; no = ""; seen = 0
             for (i = 1; i <= nc; i++) { key = m SUBSEP p SUBSEP ca[i]; if (!(key in nk)) continue; seen = 1
-                if (fk[key] + 0 < nk[key]) no = no " " ca[i]
+                if (fk[key] + 0 < nk[key]) no = no sprintf(" %s (%d of %d:%s)", ca[i], nk[key] - fk[key], nk[key], fl[key])
                 else if (tk[key] > SLOW) slow = slow sprintf(" %s (up to %.0f s)", ca[i], tk[key])
                 else ok = ok " " ca[i] }
             if (!seen) continue
-            printf "- **%s, p = %s**: finishes everywhere within %d s at Ca%s;", m, p, SLOW, (ok == "" ? " –" : ok)
-            printf " finishes but slowly at Ca%s;", (slow == "" ? " –" : slow)
-            printf " does not always finish at Ca%s.\n", (no == "" ? " –" : no) } }
+            printf "- **%s, p = %s**: finishes every case (all Ω and H) within %d s at Ca%s;", m, p, SLOW, (ok == "" ? " –" : ok)
+            printf " finishes every case but slowly at Ca%s;", (slow == "" ? " –" : slow)
+            printf " not every case at Ca%s.\n", (no == "" ? " –" : no) } }
     print ""
     if (nb) {
         print "## Runs that did not finish"
