@@ -58,7 +58,7 @@ front: $(FRONT:%=$(OUT)/row/%.tsv)
 runs:  $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/run/%.h5)
 # The cases without the reference, cheapest degrees first.
 cases: $(foreach p,6 8 10 12 16,$(filter %.h5,$(foreach c,$(CASES),$(if $(filter p$(p),$(subst _, ,$(c))),$(OUT)/mom/$(c).h5))))
-tables: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv
+tables: $(RESULTS)/convergence.tsv $(RESULTS)/bench.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv
 figures: $(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png
 report: $(RESULTS)/README-snippet.md
 list:
@@ -94,8 +94,27 @@ $(RESULTS)/convergence.tsv: $(wildcard $(ROWS))
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
-$(RESULTS)/recommended.tsv: $(RESULTS)/convergence.tsv $(HERE)/recommend.awk
-	@$(AWK) -f $(HERE)/recommend.awk $< > $@.tmp
+# The time of one velocity evaluation at each degree, measured on short runs (rkf45,
+# no set-up evaluations), the least of three: a cost per evaluation less disturbed by
+# other jobs than the single long runs.
+BENCH_P = 6 8 10 12 16
+$(RESULTS)/bench.tsv: | $(TOOLS)
+	@mkdir -p $(@D) $(OUT)/bench
+	@printf 'p\tseconds_per_eval\trhs_evals\n' > $@.tmp
+	@for p in $(BENCH_P); do best=; \
+	  $(MESH) -q -p $$p --height $(H) -o $(OUT)/bench/m$$p.h5; \
+	  for k in 1 2 3; do \
+	    $(STEP) -q --threads $(THREADS) --ca $(CA) --omega $(OM) --t-end 0.3 --tol 1e-6 --method rkf45 \
+	      -o $(OUT)/bench/r$$p.h5 $(OUT)/bench/m$$p.h5 || exit 1; \
+	    r=$$($(H5ATTRS) $(OUT)/bench/r$$p.h5 /run | $(AWK) -F'\t' '{ v[$$1] = $$2 } END { printf "%.6g\t%d", v["wall_seconds"] / v["rhs_evals"], v["rhs_evals"] }'); \
+	    rm -f $(OUT)/bench/r$$p.h5; \
+	    best=$$(printf '%s\n%s\n' "$$best" "$$r" | sort -g | $(AWK) 'NF { print; exit }'); \
+	  done; printf '%s\t%s\n' $$p "$$best" >> $@.tmp; done
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+$(RESULTS)/recommended.tsv: $(RESULTS)/convergence.tsv $(RESULTS)/bench.tsv $(HERE)/recommend.awk
+	@$(AWK) -f $(HERE)/recommend.awk $(RESULTS)/bench.tsv $< > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 

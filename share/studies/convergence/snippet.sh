@@ -23,15 +23,21 @@ the reference's.  Times are one thread of this 2-core machine
 Cheapest settings that keep all four errors within the accuracy.  The machine was
 shared with other jobs while the study ran (load 2-8 on 2 cores), so single wall
 times are noisy; the first line of each accuracy ranks by the evaluations times the
-median time of one evaluation at that degree, the second by the measured wall time:
+time of one evaluation at that degree (\`bench.tsv\`: the least of three short runs),
+the second by the measured wall time:
 
 | accuracy | p | --tol | --method | evaluations | cost (s) | wall time (s) | largest error | ranked by |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF2
 awk -F'\t' 'NR > 1 && $1 !~ /^#/ { if ($2 == "–") printf "| %s | none of the runs | | | | | | | |\n", $1
     else printf "| %s | %s | %s | %s | %s | %.1f | %.1f | %.2g | %s |\n", $1, $2, $3, $4, $6, $10, $5, $7, $9 }' "$A"
-printf '\nMedian wall time of one velocity evaluation (one thread, as measured here):'
-awk -F'\t' '$1 == "#" { printf " %s %.1f ms;", $2, 1000 * $4 }' "$A" | sed 's/;$/./'
+awk -F'\t' 'NR > 1 && $1 !~ /^#/ && $9 ~ /^evaluations/ && $2 != "–" { s = s sprintf("%sfor %s", (s == "" ? "" : "; "), $1) \
+    ; s = s sprintf(" `-p %s --tol %s --method %s`", $2, $3, $4) } END { if (s != "") printf "\nIn short: %s.\n", s }' "$A"
+awk -F'\t' 'NR > 1 && ($3 == "1e-3" || $3 == "1e-4") { k = $2 " " $4; e[k, $3] = $8 }
+    END { for (x in e) { split(x, y, SUBSEP); if (y[2] == "1e-3" && e[y[1], "1e-4"] == e[x]) { n++ } }
+          if (n) printf "With the default 40 outputs a period, --tol 1e-3 and 1e-4 give the same steps in %d of the (p, method) pairs: the output interval, not the tolerance, sets the step there.\n", n }' "$T"
+printf '\nTime of one velocity evaluation (one thread, this machine):'
+awk -F'\t' '$1 == "#" { printf " %s %.1f ms;", $2, 1000 * $4 }' "$A" | sed 's/;$/./'; echo
 cat <<EOF2
 
 The runs along the imex4 front (all errors, as fractions):

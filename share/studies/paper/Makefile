@@ -2,7 +2,8 @@
 # shear, Figs 2-14, with shcap.  GNU make.
 #
 #   make            the full study (p, tol from share/studies/convergence), into results-full/
-#   make quick      a reduced study (p = 8, 4 periods, fewer cases), into results-quick/
+#   make quick      a reduced study (p = 8, 4 periods, 77 cases), into results-quick/:
+#                   measured 249 s with -j2 on the 2-core machine (479 s of solver time)
 #   make -j2 ...    two runs at a time, one thread each (THREADS=1)
 #   make slurm      a Slurm job array of the runs (SET=quick for the reduced study)
 #
@@ -37,7 +38,8 @@ H_WALL    ?= 1.5 2 2.5 3 4 inf
 else
 # The full study: p = 12, tol 1e-5 (share/studies/convergence: relative errors 1.6e-4
 # in D_peak, 6e-4 in the phase lag, 5e-4 in the mean migration, below what a plot
-# resolves); six periods, two skipped.  116 runs, about 3.5 hours on one core.
+# resolves); six periods, two skipped.  116 runs, estimated 1.5-2 hours on one core
+# from the costs measured in the quick study and the convergence study (not run).
 P      ?= 12
 TOL    ?= 1e-5
 NPER   ?= 6
