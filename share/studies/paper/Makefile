@@ -111,7 +111,7 @@ $(LAGDIR)/%.tsv: $(OUT)/mom/%.h5
 	@mkdir -p $(@D)
 	@{ printf '%s\t' $*; $(LAG) -q --skip-periods $(SKIP) --no-header $< | tr -d '\n'; \
 	  $(H5ATTRS) $(OUT)/run/$*.h5 /run | $(AWK) -F'\t' '{ v[$$1] = $$2 } \
-	  END { printf "\t%s\t%s\t%s\n", v["wall_seconds"], v["steps"], v["rhs_evals"] }'; } > $@.tmp
+	  END { printf "\t%s\t%s\t%s\t%s\n", v["wall_seconds"], v["steps"], v["rhs_evals"], v["volume_drift"] }'; } > $@.tmp
 	@mv $@.tmp $@
 
 # cases.tsv: every case of the set; series.tsv: the time series of the figures.
@@ -120,10 +120,10 @@ $(RESULTS)/failed.tsv: FORCE
 
 $(RESULTS)/cases.tsv: $(wildcard $(LAGS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\n'; \
+	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\tvolume_drift\n'; \
 	  cat $(wildcard $(LAGS)) /dev/null | $(AWK) -F'\t' -v OFS='\t' '{ w = ($$1 ~ /_hinf_/) ? 0 : 1; \
 	    h = w ? $$4 : "inf"; print $$1, $$2, $$3, h, w, "$(P)", "$(TOL)", "$(METHOD)", \
-	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
+	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12, $$13 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 

@@ -11,11 +11,21 @@ v() { awk -F'\t' -v k="$1" '$1 == k { print $2; f = 1; exit } END { if (!f) prin
 # fmt X [FMT]: a number, or "–" when missing.
 fmt() { awk -v x="$1" -v f="${2:-%.3g}" 'BEGIN { if (x == "nan" || x == "") print "–"; else printf f "\n", x }'; }
 # rel A B: (A/B - 1) in percent, signed.
-rel() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "nan" || a == "" || b == 0) print "–"; else printf "%+.0f %%\n", (a / b - 1) * 100 }'; }
+rel() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "nan" || a == "" || b == 0) print "–"; else { d = (a / b - 1) * 100; printf ((d < 10 && d > -10) ? "%+.1f %%\n" : "%+.0f %%\n"), d } }'; }
 
 W=1.6667
+# The accuracy of these settings, from the convergence study when it has been run.
+conv() {
+    t=$(dirname "$0")/../convergence/results/convergence.tsv
+    p=$(echo "$SETTINGS" | sed -n 's/.*p = \([0-9]*\),.*/\1/p'); tol=$(echo "$SETTINGS" | sed -n 's/.*tol = \([^,]*\),.*/\1/p')
+    m=$(echo "$SETTINGS" | sed -n 's/.*tol = [^,]*, \([a-z0-9]*\),.*/\1/p')
+    [ -f "$t" ] && awk -F'\t' -v p="$p" -v tol="$tol" -v m="$m" '$2 == p && $3 == tol && $4 == m {
+        printf "Accuracy of these settings (share/studies/convergence, Ca = 0.15, Ω = 5/3, H = 2, against p = 20, tol 1e-8): relative errors %.1e in D̂_peak, %.1e in φ, %.1e in mean U_lat.\n", $12, $13, $14; f = 1 }
+        END { if (!f) print "(No run of the convergence study at these settings.)" }' "$t"
+}
 ncases=$(($(wc -l < "$C") - 1))
 cpu=$(awk -F'\t' 'NR > 1 { s += $14 } END { printf "%.0f", s }' "$C")
+drift=$(awk -F'\t' 'NR > 1 && $17 > m { m = $17; c = $1 } END { if (c != "") printf "The largest volume drift of a run, |V/V0 - 1| at its end, is %.2g (%s): large deformations (slow shear, large Ca) are the least resolved.", m, c }' "$C")
 cpumax=$(awk -F'\t' 'NR > 1 && $14 > m { m = $14; c = $1 } END { printf "%.1f s (%s)", m, c }' "$C")
 
 cat <<EOF
@@ -27,6 +37,8 @@ Solver time: $cpu s summed over the runs (one thread each; \`make -j2\` halves t
 wall time); the longest run $cpumax.  The paper is
 \`shared/paper/capsule-wall-oscillating-shear.tex\` (Zhu, Rabault & Brandt); its
 capillary number uses the membrane shear modulus Gs, as shcap does.
+
+$(conv)  $drift
 
 Definitions (shcap-lag(1)): D̂_peak is the mean of the peaks of D̂ after the skipped
 periods, the phase lag φ = (t_maxD − t_maxS)/T, mean U_lat = (h(t_b) − h(t_a))/(t_b − t_a)

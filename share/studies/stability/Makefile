@@ -85,7 +85,7 @@ $(RESULTS)/summary.md: $(RESULTS)/stability.tsv $(HERE)/summary.awk
 	@echo "wrote $@"
 
 $(RESULTS)/cost-vs-ca.png: $(RESULTS)/stability.tsv $(GPDIR)/stability/cost-vs-ca.gp $(GPDIR)/shcap.gp | check-gnuplot
-	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(GPDIR)/stability/cost-vs-ca.gp
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'; methods='$(METHOD_S)'" $(GPDIR)/stability/cost-vs-ca.gp
 	@echo "wrote $@"
 
 clean:
