@@ -120,10 +120,16 @@ check-gnuplot:
 # its case's final target, so the commands are those of the local rules, and a later
 # plain `make` here finds every case up to date and only assembles tables and figures.
 SLURM_DIR ?= $(OUT)/slurm
+# (The list is written by make itself, $(file), so that no command line holds the
+# thousands of targets of a large grid.)
+empty :=
+sp    := $(empty) $(empty)
+define nl
+
+
+endef
 slurm:
-	@mkdir -p $(SLURM_DIR)/log
-	@rm -f $(SLURM_DIR)/cases.list.tmp
-	@$(foreach t,$(SLURM_TARGETS),echo '$(t)' >> $(SLURM_DIR)/cases.list.tmp;)
+	@$(shell mkdir -p $(SLURM_DIR)/log)$(file >$(SLURM_DIR)/cases.list.tmp,$(subst $(sp),$(nl),$(strip $(SLURM_TARGETS))))
 	@mv $(SLURM_DIR)/cases.list.tmp $(SLURM_DIR)/cases.list
 	@n=$$(wc -l < $(SLURM_DIR)/cases.list); \
 	{ echo '#!/bin/sh'; \

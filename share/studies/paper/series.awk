@@ -5,7 +5,7 @@
 # U_lat and U_slip over the whole periods after the transient are added as constant
 # columns (trapezoid rule), for the horizontal lines of Fig 4.
 BEGIN {
-    FS = OFS = "\t"
+    FS = OFS = "\t"; OFMT = CONVFMT = "%.6g"
     om = label; sub(/.*_om/, "", om); sub(/_.*/, "", om); om += 0
     h0 = label; sub(/.*_h/, "", h0); sub(/_.*/, "", h0); h0 += 0
     T = 2 * atan2(0, -1) / om
@@ -13,10 +13,11 @@ BEGIN {
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
     n++
-    t[n] = $col["t"]; g[n] = $col["gamma"]
-    xc[n] = $col["centroid_x"]; hc[n] = $col["centroid_y"] - h0
-    xs[n] = $col["surface_centroid_x"]; hs[n] = $col["surface_centroid_y"] - h0
-    ul[n] = $col["u_lat"]; us[n] = $col["u_slip"]; dn[n] = $col["dN"]; dh[n] = $col["d_hat"]
+    # (numbers, printed with 6 digits: the table stays small)
+    t[n] = $col["t"] + 0; g[n] = $col["gamma"] + 0
+    xc[n] = $col["centroid_x"] + 0; hc[n] = $col["centroid_y"] - h0
+    xs[n] = $col["surface_centroid_x"] + 0; hs[n] = $col["surface_centroid_y"] - h0
+    ul[n] = $col["u_lat"] + 0; us[n] = $col["u_slip"] + 0; dn[n] = $col["dN"] + 0; dh[n] = $col["d_hat"] + 0
 }
 END {
     ta = skip * T; tb = ta + int((t[n] - ta) / T + 1e-6) * T

@@ -5,6 +5,7 @@
 #
 #   make                 the representative subset: p = 8, imex4 and rkf45, every
 #                        Ca x Omega x H, one period (steady shear: t = 4)
+#   make p16             a sample at p = 16 (results-p16/)
 #   make GRID=full       the whole grid: p = 8, 16, 24 and every method (1728 cases;
 #                        meant for a cluster: make GRID=full slurm)
 #   make -j2 ...         two cases at a time, one thread each
@@ -44,12 +45,18 @@ SLURM_VARS    = GRID=$(GRID) TIMEOUT=$(TIMEOUT)
 SLURM_DIR     = $(OUT)/slurm-$(GRID)
 SLURM_TIME    = $(shell echo $$(( ($(TIMEOUT) + 120) / 60 )))
 
-.PHONY: all records refresh tables figures report clean distclean list
+.PHONY: all p16 records refresh tables figures report clean distclean list
+# A sample at p = 16 (12 cases, about 20 min with -j2): the extreme capillary numbers
+# near the wall and unbounded, at the paper's frequency; into results-p16/.
+p16:
+	@$(MAKE) --no-print-directory -k P_S=16 CA_S="0.005 0.15 1.2" OM_S=1.6667 H_S="1.2 inf" \
+	  TIMEOUT=600 RESULTS=results-p16 SNIPPET_CMD="make -C share/studies/stability p16" all
+SNIPPET_CMD ?= make -C share/studies/stability$(if $(filter full,$(GRID)), GRID=full)
 all: tables figures report
 records: $(RECS)
 tables: $(RESULTS)/stability.tsv
 figures: $(RESULTS)/cost-vs-ca.png
-report: $(RESULTS)/summary.md
+report: $(RESULTS)/summary.md $(RESULTS)/README-snippet.md
 list:
 	@for c in $(CASES); do echo $$c; done
 
@@ -81,6 +88,16 @@ $(RESULTS)/stability.tsv: $(RECS)
 
 $(RESULTS)/summary.md: $(RESULTS)/stability.tsv $(HERE)/summary.awk
 	@$(AWK) -f $(HERE)/summary.awk $< > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+
+# The part of summary.md for the top-level README: the counts and where each method
+# is usable.
+$(RESULTS)/README-snippet.md: $(RESULTS)/summary.md
+	@{ echo '## Stability on stiff and extreme scenes'; echo; \
+	  echo '`$(SNIPPET_CMD)` ($(words $(CASES)) cases: $(if $(filter full,$(GRID)),the full grid,p = $(P_S), $(METHOD_S))):'; \
+	  sed -n '3,4p' $<; sed -n '/^## Where each/,/^## Runs that/p' $< | sed '1d;$$d'; \
+	  echo 'Details and every case: `share/studies/stability/$(RESULTS)/summary.md`, `stability.tsv`.'; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 

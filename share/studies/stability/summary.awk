@@ -74,8 +74,8 @@ END {
     for (k = 1; k <= 6; k++) { m = ML[k]; if (!(m in meth)) continue
         for (q = 1; q <= np; q++) { p = pp[q]; ok = ""; slow = ""; no = ""; seen = 0
             for (i = 1; i <= nc; i++) { key = m SUBSEP p SUBSEP ca[i]; if (!(key in nk)) continue; seen = 1
-                if (fk[key] + 0 < nk[key]) no = no sprintf(" %s (%d of %d:%s)", ca[i], nk[key] - fk[key], nk[key], fl[key])
-                else if (tk[key] > SLOW) slow = slow sprintf(" %s (up to %.0f s)", ca[i], tk[key])
+                if (fk[key] + 0 < nk[key]) no = no sprintf(" %s (%d of %d fail:%s; the others up to %.0f s, %d evaluations)", ca[i], nk[key] - fk[key], nk[key], fl[key], tk[key], vk[key])
+                else if (tk[key] > SLOW) slow = slow sprintf(" %s (up to %.0f s, %d evaluations)", ca[i], tk[key], vk[key])
                 else ok = ok " " ca[i] }
             if (!seen) continue
             printf "- **%s, p = %s**: finishes every case (all Ω and H) within %d s at Ca%s;", m, p, SLOW, (ok == "" ? " –" : ok)
