@@ -15,6 +15,7 @@
 #include "membrane.h"
 #include "mesh.h"
 #include "run.h"
+#include "scene.h"
 #include "status.h"
 #include "stepper.h"
 #include "tool.h"
@@ -105,9 +106,6 @@ static void parse_choice(int c, struct options *o)
 	}
 }
 
-#define T_END_MAX 1e7     /* the largest --t-end, also for one derived from --periods */
-#define OUTPUTS_MAX 1e6   /* states a run may store: 14 GB at p = 16 */
-
 /* Derived defaults and consistency, before any work starts. */
 static void finish_options(struct options *o)
 {
@@ -127,18 +125,27 @@ static void finish_options(struct options *o)
 	if (!(p->dt_out > 0))
 		p->dt_out = T > 0 ? T / 40 : 0.1;
 	/* derived from a tiny --omega, the end and the outputs escape their options' ranges */
-	if (!(p->t_end <= T_END_MAX))
+	if (!(p->t_end <= SHCAP_SCENE_T_END_MAX))
 		tool_usage("%g periods at --omega %g end at t = %g, beyond %g (the largest "
 		           "--t-end)", o->periods > 0 ? o->periods : 5, p->scene.omega, p->t_end,
-		           T_END_MAX);
-	if (!(p->t_end / p->dt_out <= OUTPUTS_MAX))
+		           SHCAP_SCENE_T_END_MAX);
+	if (!(p->t_end / p->dt_out <= SHCAP_SCENE_OUTPUTS_MAX))
 		tool_usage("--dt-out %g up to t = %g would store %.3g states, more than %g "
 		           "(give a larger --dt-out)", p->dt_out, p->t_end, p->t_end / p->dt_out,
-		           OUTPUTS_MAX);
+		           SHCAP_SCENE_OUTPUTS_MAX);
 	if (o->resume && (!o->out || !strcmp(o->out, "-")))
 		tool_usage("--resume needs -o FILE (it continues FILE.partial)");
 	if (!o->out)
 		o->out = "-";
+}
+
+/* A number of /scene: within its attribute's range (scene.h), the same the reader holds
+ * a file to. */
+static void scene_number(const char *name, double *out)
+{
+	const struct shcap_scene_attr *a = shcap_scene_attr(name);
+
+	tool_parse_double(a->option, optarg, a->min, a->max, out);
 }
 
 static void parse(int argc, char **argv, struct options *o)
@@ -148,19 +155,19 @@ static void parse(int argc, char **argv, struct options *o)
 
 	while ((c = getopt_long(argc, argv, ":o:qhV", longopts, NULL)) != -1) {
 		switch (c) {
-		case OPT_CA: tool_parse_double("--ca", optarg, 1e-6, 1e3, &p->scene.ca); break;
-		case OPT_OMEGA: tool_parse_double("--omega", optarg, 0, 1e3, &p->scene.omega); break;
+		case OPT_CA: scene_number("ca", &p->scene.ca); break;
+		case OPT_OMEGA: scene_number("omega", &p->scene.omega); break;
 		case OPT_NO_WALL: p->scene.wall = 0; break;
 		case OPT_LAW: case OPT_METHOD: parse_choice(c, o); break;
-		case OPT_SKALAK_C: tool_parse_double("--skalak-c", optarg, -0.499, 1e4, &p->scene.skalak_c); break;
-		case OPT_T_END: tool_parse_double("--t-end", optarg, 1e-9, T_END_MAX, &p->t_end); break;
+		case OPT_SKALAK_C: scene_number("skalak_c", &p->scene.skalak_c); break;
+		case OPT_T_END: scene_number("t_end", &p->t_end); break;
 		case OPT_PERIODS: tool_parse_double("--periods", optarg, 1e-6, 1e6, &o->periods); break;
-		case OPT_DT_OUT: tool_parse_double("--dt-out", optarg, 1e-9, 1e7, &p->dt_out); break;
-		case OPT_TOL: tool_parse_double("--tol", optarg, 1e-14, 0.1, &p->tol); break;
-		case OPT_QUAD_TOL: tool_parse_double("--quad-tol", optarg, 0, 0.1, &p->quad_tol); break;
+		case OPT_DT_OUT: scene_number("dt_out", &p->dt_out); break;
+		case OPT_TOL: scene_number("tol", &p->tol); break;
+		case OPT_QUAD_TOL: scene_number("quad_tol", &p->quad_tol); break;
 		case OPT_THREADS: tool_parse_int("--threads", optarg, 1, 1024, &o->threads); break;
-		case OPT_DRIFT: tool_parse_double("--max-volume-drift", optarg, 1e-14, 1, &p->limits.max_volume_drift); break;
-		case OPT_TOP: tool_parse_double("--max-top-energy", optarg, 1e-16, 1, &p->limits.max_top_energy); break;
+		case OPT_DRIFT: scene_number("max_volume_drift", &p->limits.max_volume_drift); break;
+		case OPT_TOP: scene_number("max_top_energy", &p->limits.max_top_energy); break;
 		case OPT_RESUME: o->resume = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'q': tool_quiet = 1; break;
@@ -215,8 +222,8 @@ static void show_progress(void *ctx, double t, const struct shcap_stepper_stats 
 }
 
 /* Open the input and the output: a new run copies /mesh along; a resumed run reopens
- * OUT.partial, which holds its own mesh. */
-static shcap_h5 *open_files(const struct options *o, int argc, char **argv, shcap_mesh **mesh)
+ * OUT.partial, which holds its own mesh. The mesh gives the scene its height. */
+static shcap_h5 *open_files(struct options *o, int argc, char **argv, shcap_mesh **mesh)
 {
 	shcap_h5 *in = NULL, *out;
 	int st;
@@ -230,9 +237,13 @@ static shcap_h5 *open_files(const struct options *o, int argc, char **argv, shca
 	}
 	if ((st = shcap_mesh_read(in ? in : out, mesh)))
 		tool_die(st, in ? shcap_h5_name(in) : o->out, NULL);
-	/* refuse a mismatched resume before the history records it */
+	o->par.height = (*mesh)->height;
+	if ((st = shcap_scene_check(&o->par)))
+		tool_die(SHCAP_EFORMAT, in ? shcap_h5_name(in) : o->out, NULL);
+	/* refuse a mismatched resume before the history records it: options that contradict
+	 * the run are a usage error */
 	if (!in && (st = shcap_run_check_resume(out, &o->par)))
-		tool_die(st, o->out, NULL);
+		st == SHCAP_EINVAL ? tool_refuse(o->out, NULL) : tool_die(st, o->out, NULL);
 	if (in && (st = shcap_h5_copy(in, "/mesh", out)))
 		tool_die(st, shcap_h5_name(out), NULL);
 	if ((st = shcap_h5_stamp(out, in, argc, argv)))
@@ -243,11 +254,7 @@ static shcap_h5 *open_files(const struct options *o, int argc, char **argv, shca
 
 int main(int argc, char **argv)
 {
-	struct options o = { .par = { .scene = { .wall = 1, .law = SHCAP_LAW_NEOHOOKEAN,
-	                                         .skalak_c = 1 },
-	                              .tol = 1e-5, .quad_tol = SHCAP_CAPSULE_QUAD_TOL,
-	                              .method = SHCAP_METHOD_IMEX4,
-	                              .limits = { 1e-2, 1e-3, 1e-9 } } };
+	struct options o = { 0 };
 	struct progress pr = { 0 };
 	struct shcap_run_report rep;
 	shcap_mesh *mesh;
@@ -255,13 +262,13 @@ int main(int argc, char **argv)
 	int st;
 
 	tool_init(argv[0], usage);
+	shcap_scene_defaults(&o.par);
 	parse(argc, argv, &o);
 #ifdef _OPENMP
 	if (o.threads > 0)
 		omp_set_num_threads(o.threads);
 #endif
 	out = open_files(&o, argc, argv, &mesh);
-	o.par.height = mesh->height;
 	catch_stop_signals();
 	pr.t_end = o.par.t_end;
 	st = shcap_run_execute(out, mesh, &o.par, o.resume, &stop_requested,

@@ -165,21 +165,14 @@ static _Noreturn void die_exit(int code, int keep_hdf5)
 	_exit(code);
 }
 
-_Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
+static _Noreturn void vdie(int code, const char *file, const char *fmt, va_list ap)
 {
-	va_list ap;
 	int writers;
 
 	fprintf(stderr, "%s: ", tool_name);
 	if (file)
 		fprintf(stderr, "%s: ", file);
-	if (fmt) {
-		va_start(ap, fmt);
-		vfprintf(stderr, fmt, ap);
-		va_end(ap);
-	} else {
-		fputs(*shcap_errmsg() ? shcap_errmsg() : shcap_strerror(status), stderr);
-	}
+	vfprintf(stderr, fmt, ap);
 	fputc('\n', stderr);
 	writers = !closing_failed && other_writers(output ? shcap_h5_id(output) : -1);
 	if (output) {
@@ -187,7 +180,37 @@ _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 		shcap_h5_abort(output);
 		output = NULL;
 	}
-	die_exit(status ? tool_exit_status(status) : TOOL_EXIT_FAIL, writers);
+	die_exit(code, writers);
+}
+
+/* vdie's format for the library's message */
+static _Noreturn void die_fmt(int code, const char *file, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vdie(code, file, fmt, ap);
+}
+
+_Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
+{
+	int code = status ? tool_exit_status(status) : TOOL_EXIT_FAIL;
+	va_list ap;
+
+	if (!fmt)
+		die_fmt(code, file, "%s", *shcap_errmsg() ? shcap_errmsg() : shcap_strerror(status));
+	va_start(ap, fmt);
+	vdie(code, file, fmt, ap);
+}
+
+_Noreturn void tool_refuse(const char *file, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (!fmt)
+		die_fmt(TOOL_EXIT_USAGE, file, "%s", shcap_errmsg());
+	va_start(ap, fmt);
+	vdie(TOOL_EXIT_USAGE, file, fmt, ap);
 }
 
 void tool_note(const char *fmt, ...)

@@ -41,6 +41,10 @@ _Noreturn void tool_getopt_error(int c, char **argv);
  * tool_exit_status(status). */
 _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
+/* Usage error about a file (options that contradict it): "TOOL: FILE: message" (fmt NULL
+ * means shcap_errmsg()), without the usage text; aborts the output; exits 2. */
+_Noreturn void tool_refuse(const char *file, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
 /* Exit status for a library status: 3 for SHCAP_EUNSTABLE, 4 for SHCAP_EINTR, else 1. */
 int tool_exit_status(int status);
 /* An informative line "TOOL: ..." on stderr unless tool_quiet. */

@@ -42,11 +42,6 @@ struct shcap_capsule {
 	long evals;
 };
 
-double shcap_scene_shear(const struct shcap_scene *scene, double t)
-{
-	return scene->omega > 0 ? cos(scene->omega * t) : 1.0;
-}
-
 /* The rungs for fine degree q and targets of degree p + 1. */
 static void set_levels(shcap_capsule *c)
 {

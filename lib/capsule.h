@@ -8,16 +8,7 @@
 
 #include <stddef.h>
 
-struct shcap_scene {
-	double ca;       /* capillary number mu gamma_max a / Gs, > 0 */
-	double omega;    /* Omega = omega / gamma_max >= 0; 0 is steady shear */
-	int wall;        /* 1: plane wall at y = 0, 0: unbounded */
-	int law;         /* enum shcap_membrane_law */
-	double skalak_c; /* Skalak area-dilation parameter C (Skalak law only) */
-};
-
-/* Background shear rate gamma(t) / gamma_max. */
-double shcap_scene_shear(const struct shcap_scene *scene, double t);
+#include "scene.h"
 
 typedef struct shcap_capsule shcap_capsule;
 

@@ -1,3 +1,6 @@
+/* A run of the solver: the initial state or the resumed one, the stepping between
+ * output times, the states streamed into /state and the record in /run. Interface:
+ * run.h. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,90 +13,6 @@
 #include "membrane.h"
 #include "run.h"
 #include "status.h"
-
-static const char *law_name(int law)
-{
-	return law == SHCAP_LAW_SKALAK ? "skalak" : "neo-hookean";
-}
-
-int shcap_scene_write(shcap_h5 *f, const struct shcap_run_params *par)
-{
-	const struct shcap_scene *s = &par->scene;
-	const char *g = "/scene";
-	int st;
-
-	if ((st = shcap_h5_mkgroup(f, g)) ||
-	    (st = shcap_h5_set_double(f, g, "ca", s->ca, "1")) ||
-	    (st = shcap_h5_set_double(f, g, "omega", s->omega, "1")) ||
-	    (st = shcap_h5_set_int(f, g, "wall", s->wall, NULL)) ||
-	    (st = shcap_h5_set_string(f, g, "law", law_name(s->law))) ||
-	    (st = shcap_h5_set_double(f, g, "skalak_c", s->skalak_c, "1")) ||
-	    (st = shcap_h5_set_double(f, g, "height", par->height, "a")) ||
-	    (st = shcap_h5_set_double(f, g, "t_end", par->t_end, "1/gamma_max")) ||
-	    (st = shcap_h5_set_double(f, g, "dt_out", par->dt_out, "1/gamma_max")) ||
-	    (st = shcap_h5_set_double(f, g, "tol", par->tol, "a")) ||
-	    (st = shcap_h5_set_double(f, g, "quad_tol", par->quad_tol, "1")) ||
-	    (st = shcap_h5_set_string(f, g, "method", shcap_method_name(par->method))) ||
-	    (st = shcap_h5_set_double(f, g, "max_volume_drift", par->limits.max_volume_drift, "1")) ||
-	    (st = shcap_h5_set_double(f, g, "max_top_energy", par->limits.max_top_energy, "1")) ||
-	    (st = shcap_h5_set_double(f, g, "min_step", par->limits.min_step, "1/gamma_max")))
-		return st;
-	return 0;
-}
-
-int shcap_scene_read(shcap_h5 *f, struct shcap_run_params *par)
-{
-	const char *g = "/scene";
-	char *law = NULL, *method = NULL;
-	long wall;
-	int st;
-
-	memset(par, 0, sizeof *par);
-	if (!shcap_h5_has(f, g))
-		return shcap_error(SHCAP_EFORMAT, "no group /scene");
-	if ((st = shcap_h5_get_double(f, g, "ca", &par->scene.ca)) ||
-	    (st = shcap_h5_get_double(f, g, "omega", &par->scene.omega)) ||
-	    (st = shcap_h5_get_int(f, g, "wall", &wall)) ||
-	    (st = shcap_h5_get_string(f, g, "law", &law)) ||
-	    (st = shcap_h5_get_double(f, g, "skalak_c", &par->scene.skalak_c)) ||
-	    (st = shcap_h5_get_double(f, g, "height", &par->height)) ||
-	    (st = shcap_h5_get_double(f, g, "t_end", &par->t_end)) ||
-	    (st = shcap_h5_get_double(f, g, "dt_out", &par->dt_out)) ||
-	    (st = shcap_h5_get_double(f, g, "tol", &par->tol)) ||
-	    (st = shcap_h5_get_string(f, g, "method", &method)) ||
-	    (st = shcap_h5_get_double(f, g, "max_volume_drift", &par->limits.max_volume_drift)) ||
-	    (st = shcap_h5_get_double(f, g, "max_top_energy", &par->limits.max_top_energy)) ||
-	    (st = shcap_h5_get_double(f, g, "min_step", &par->limits.min_step)))
-		goto done;
-	/* files of shcap 0.1.0 before the quadrature rungs integrated at the fine degree */
-	if (shcap_h5_has_attr(f, g, "quad_tol") &&
-	    (st = shcap_h5_get_double(f, g, "quad_tol", &par->quad_tol)))
-		goto done;
-	par->scene.wall = wall != 0;
-	par->scene.law = !strcmp(law, "skalak") ? SHCAP_LAW_SKALAK : SHCAP_LAW_NEOHOOKEAN;
-	par->method = shcap_method_parse(method);
-	if (strcmp(law, "skalak") && strcmp(law, "neo-hookean"))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown law '%s'", law);
-	else if (par->method < 0)
-		st = shcap_error(SHCAP_EFORMAT, "/scene: unknown method '%s'", method);
-	else if (!(par->scene.ca > 0) || !isfinite(par->scene.ca))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: ca = %g is not a positive number",
-		                 par->scene.ca);
-	else if (!(par->scene.omega >= 0) || !isfinite(par->scene.omega))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: omega = %g is not a finite number >= 0",
-		                 par->scene.omega);
-	else if (!(par->t_end >= 0) || !isfinite(par->t_end) || !(par->dt_out > 0) ||
-	         !(par->tol > 0))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: t_end = %g, dt_out = %g or tol = %g is "
-		                 "out of range", par->t_end, par->dt_out, par->tol);
-	else if (!(par->quad_tol >= 0 && par->quad_tol < 1))
-		st = shcap_error(SHCAP_EFORMAT, "/scene: quad_tol = %g is outside [0, 1)",
-		                 par->quad_tol);
-done:
-	free(law);
-	free(method);
-	return st;
-}
 
 int shcap_state_count(shcap_h5 *f, size_t *n)
 {
@@ -162,26 +81,31 @@ static int state_realign(shcap_h5 *f, size_t *n)
 	return st;
 }
 
-static int same_scene(const struct shcap_run_params *a, const struct shcap_run_params *b);
+/* The time of the last complete state: /state/t is appended last (state_append). */
+static int last_time(shcap_h5 *f, double *t)
+{
+	size_t n;
+	int st = shcap_state_count(f, &n);
+
+	if (!st && n == 0)
+		st = shcap_error(SHCAP_EFORMAT, "no state to resume from");
+	return st ? st : shcap_h5_series_read_row(f, "/state/t", n - 1, t, 1);
+}
 
 int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par)
 {
 	struct shcap_run_params stored;
-	int st = shcap_scene_read(f, &stored);
+	double t_last;
+	int st;
 
-	return st ? st : same_scene(par, &stored);
-}
-
-static int same_scene(const struct shcap_run_params *a, const struct shcap_run_params *b)
-{
-	if (a->scene.ca != b->scene.ca || a->scene.omega != b->scene.omega ||
-	    a->scene.wall != b->scene.wall || a->scene.law != b->scene.law ||
-	    a->scene.skalak_c != b->scene.skalak_c || a->dt_out != b->dt_out ||
-	    a->tol != b->tol || a->method != b->method || a->quad_tol != b->quad_tol)
-		return shcap_error(SHCAP_EINVAL, "--resume: the parameters differ from the "
-		                   "run's /scene (Ca %g, Omega %g, method %s, tol %g, dt-out %g, "
-		                   "quad-tol %g)", b->scene.ca, b->scene.omega,
-		                   shcap_method_name(b->method), b->tol, b->dt_out, b->quad_tol);
+	if ((st = shcap_scene_read(f, &stored)) || (st = shcap_scene_compare(par, &stored)) ||
+	    (st = last_time(f, &t_last)))
+		return st;
+	/* the states past the new end would stay, contradicting /scene@t_end */
+	if (par->t_end < t_last)
+		return shcap_error(SHCAP_EINVAL, "--resume: --t-end %g is before the last stored "
+		                   "state, t = %g (give --t-end %g or later)", par->t_end, t_last,
+		                   t_last);
 	return 0;
 }
 
@@ -232,7 +156,6 @@ static int start(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_par
                  int resume, shcap_capsule *cap, double *t, double *x, double *u,
                  double *h, size_t *n)
 {
-	struct shcap_run_params stored;
 	int st;
 
 	if (!resume) {
@@ -243,11 +166,9 @@ static int start(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_par
 			return st;
 		return state_append(f, mesh->ncoef, 0, x, u, 0);
 	}
-	if ((st = shcap_scene_read(f, &stored)) || (st = same_scene(par, &stored)) ||
-	    (st = state_realign(f, n)))
+	if ((st = shcap_run_check_resume(f, par)) || (st = state_realign(f, n)))
 		return st;
-	if (par->t_end != stored.t_end &&
-	    (st = shcap_h5_set_double(f, "/scene", "t_end", par->t_end, "1/gamma_max")))
+	if ((st = shcap_scene_write_resumed(f, par)))
 		return st;
 	return shcap_state_read(f, mesh->ncoef, *n - 1, t, x, NULL, h);
 }

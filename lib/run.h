@@ -1,4 +1,4 @@
-/* A run of the solver as stored in a file (shcap(5)): the scene (/scene), the states at
+/* A run of the solver as stored in a file (shcap(5)): the scene (/scene, scene.h), the states at
  * the output times (/state/t, /state/x, /state/u, /state/h), streamed and flushed one
  * by one so that a killed run keeps what it computed, and the run's record (/run).
  * shcap_run_execute() is the whole of shcap-step apart from option parsing. */
@@ -10,22 +10,8 @@
 #include "capsule.h"
 #include "h5io.h"
 #include "mesh.h"
+#include "scene.h"
 #include "stepper.h"
-
-struct shcap_run_params {
-	struct shcap_scene scene;
-	double height;      /* initial centre height H (from the mesh; units a) */
-	double t_end;       /* final time (units 1/gamma_max) */
-	double dt_out;      /* output interval; the last output is at t_end */
-	double tol;         /* per-step absolute error bound (units a) */
-	double quad_tol;    /* quadrature tolerance of the single layer (capsule.h) */
-	int method;         /* enum shcap_method */
-	struct shcap_stepper_limits limits;
-};
-
-/* Write /scene (attributes with units) / read it back, validating the values. */
-int shcap_scene_write(shcap_h5 *f, const struct shcap_run_params *par);
-int shcap_scene_read(shcap_h5 *f, struct shcap_run_params *par);
 
 /* Number of stored states, and state i: time, positions and velocities (3 x ncoef each;
  * u may be NULL), and the proposed next step h (may be NULL). */
@@ -33,8 +19,9 @@ int shcap_state_count(shcap_h5 *f, size_t *n);
 int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
                      double *h);
 
-/* For --resume: 0 when f's /scene agrees with par (physics, method, tolerance, output
- * interval; t_end may differ), else a status saying what differs. */
+/* For --resume: 0 when f's /scene agrees with par in everything but t_end
+ * (shcap_scene_compare) and par->t_end is not before the last stored state; else
+ * SHCAP_EINVAL saying what differs, or another status when f cannot be read. */
 int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par);
 
 struct shcap_run_report {

@@ -38,11 +38,7 @@ struct shcap_stepper_stats {
 	double top_energy; /* shcap_capsule_top_energy after the last accepted step */
 };
 
-struct shcap_stepper_limits {
-	double max_volume_drift; /* |V/V0 - 1| that stops the run (default 1e-2) */
-	double max_top_energy;   /* top-degree energy share that stops it (default 1e-3) */
-	double min_step;         /* smallest step before giving up (default 1e-9) */
-};
+/* struct shcap_stepper_limits: scene.h (the limits are part of /scene) */
 
 typedef struct shcap_stepper shcap_stepper;
 

@@ -5,7 +5,8 @@
 # 'interrupted'; --resume with the same options completes it to /state identical, bit for
 # bit, to the uninterrupted run, and removes OUT.partial; so does a run killed with
 # SIGKILL; --resume refuses other parameters and a missing partial, leaving the partial
-# untouched; a resumed run may end at another t_end. TAP on stdout.
+# untouched (exit 2), and an end before the last stored state; a resumed run may end at
+# another t_end. TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -129,18 +130,18 @@ done
 cp INT.h5.partial keep.partial
 "$step" -q --threads 1 --ca 0.2 --t-end 3 --dt-out 0.1 --resume -o INT.h5 2>err.txt
 rc=$?
-if [ $rc -eq 1 ] && grep -q '^shcap-step: INT.h5: --resume: the parameters differ' err.txt &&
+if [ $rc -eq 2 ] && grep -q '^shcap-step: INT.h5: --resume: the parameters differ from the run.s /scene: ca 0.15 (given 0.2)$' err.txt &&
    [ "$(wc -l < err.txt)" -eq 1 ] && [ ! -e INT.h5 ] &&
    h5diff keep.partial INT.h5.partial /state /state >/dev/null 2>&1 &&
    h5diff keep.partial INT.h5.partial /scene /scene >/dev/null 2>&1; then
-	ok "--resume with another Ca: exit 1, '$(cut -c 1-60 err.txt)...', states kept"
-else nok "--resume with another Ca: exit 1, parameters differ, states kept" "exit $rc" "$(cat err.txt)"; fi
+	ok "--resume with another Ca: exit 2, '$(cat err.txt)', states kept"
+else nok "--resume with another Ca: exit 2, parameters differ, states kept" "exit $rc" "$(cat err.txt)"; fi
 "$step" -q --threads 1 --ca 0.15 --t-end 3 --dt-out 0.1 --quad-tol 0 --resume -o INT.h5 2>err.txt
 rc=$?
-if [ $rc -eq 1 ] && grep -q '^shcap-step: INT.h5: --resume: .*quad-tol 1e-05)$' err.txt &&
+if [ $rc -eq 2 ] && grep -q '^shcap-step: INT.h5: --resume: .*: quad_tol 1e-05 (given 0)$' err.txt &&
    [ ! -e INT.h5 ] && h5diff keep.partial INT.h5.partial /state /state >/dev/null 2>&1; then
-	ok "--resume with another --quad-tol: exit 1, the run's quad-tol named, states kept"
-else nok "--resume with another --quad-tol: exit 1, states kept" "exit $rc" "$(cat err.txt)"; fi
+	ok "--resume with another --quad-tol: exit 2, the run's quad_tol named, states kept"
+else nok "--resume with another --quad-tol: exit 2, states kept" "exit $rc" "$(cat err.txt)"; fi
 hist() { h5dump -a /history "$1" | sed -n '/(0):/,/"$/p'; }
 hist keep.partial > h1.txt; hist INT.h5.partial > h2.txt
 if cmp -s h1.txt h2.txt; then ok "the refused --resume leaves the partial's history alone"
@@ -158,6 +159,32 @@ if [ $rc -eq 0 ] && [ "$(states INT.h5)" -eq 6 ] && [ "$(attr INT.h5 /scene/t_en
    [ "$(rows INT.h5 6)" = "$(rows full.h5 6)" ]; then
 	ok "--resume --t-end 0.5: ends at 0.5 with the uninterrupted run's 6 states; /scene@t_end 0.5"
 else nok "--resume --t-end 0.5: ends at 0.5 with the uninterrupted run's states" "exit $rc" "$(cat err.txt)"; fi
+
+# ---- a shorter --t-end than the states stored: refused, nothing changed ----
+# A partial holding 13 states (t = 0 .. 1.2): a complete run to 1.2 put back as a partial.
+S13="--threads 1 --ca 0.15 --dt-out 0.1"
+if "$step" -q $S13 --t-end 1.2 -o s13.h5 m.h5 2>err.txt && [ "$(states s13.h5)" -eq 13 ]; then
+	cp s13.h5 S.h5.partial && cp s13.h5 keep13.h5
+	"$step" -q $S13 --t-end 0.3 --resume -o S.h5 2>err.txt
+	rc=$?
+	if [ $rc -eq 2 ] && [ "$(wc -l < err.txt)" -eq 1 ] &&
+	   grep -q '^shcap-step: S.h5: --resume: --t-end 0.3 is before the last stored state, t = 1.2' err.txt &&
+	   [ ! -e S.h5 ] && cmp -s keep13.h5 S.h5.partial; then
+		ok "--resume --t-end 0.3 of 13 states to t = 1.2: exit 2, '$(cat err.txt)', partial unchanged"
+	else nok "--resume --t-end 0.3 of 13 states to t = 1.2: exit 2, partial unchanged" \
+		"exit $rc" "$(cat err.txt)" "$(cmp keep13.h5 S.h5.partial 2>&1)"; fi
+	"$step" -q $S13 --t-end 1.1999 --resume -o S.h5 2>err.txt
+	rc=$?
+	if [ $rc -eq 2 ] && [ ! -e S.h5 ] && cmp -s keep13.h5 S.h5.partial; then
+		ok "--resume --t-end 1.1999, just before the last state: exit 2, partial unchanged"
+	else nok "--resume --t-end 1.1999: exit 2, partial unchanged" "exit $rc" "$(cat err.txt)"; fi
+	"$step" -q $S13 --t-end 1.2 --resume -o S.h5 2>err.txt
+	rc=$?
+	if [ $rc -eq 0 ] && [ "$(states S.h5)" -eq 13 ] && [ "$(attr S.h5 /run/t_reached)" = 1.2 ] &&
+	   [ "$(attr S.h5 /scene/t_end)" = 1.2 ] && [ "$(attr S.h5 /state/complete)" = 1 ]; then
+		ok "--resume --t-end 1.2, the last state's time: exit 0, 13 states, complete at 1.2"
+	else nok "--resume --t-end 1.2: exit 0, 13 states, complete" "exit $rc" "$(cat err.txt)"; fi
+else nok "a complete run of 13 states to t = 1.2" "$(cat err.txt)"; fi
 
 echo "# the whole script took about $(( $(date +%s) - t0 )) s"
 echo "1..$n"

@@ -236,8 +236,9 @@ if [ -x "$craft" ]; then
 			ok "a partial of $k states made uneven ($how): $lens"
 		else nok "a partial of k >= 2 states made uneven ($how)" "$k states; $lens" "$(cat err.txt)"; fi
 		if "$step" -q $SCENE6 --resume -o $how.h5 2>err.txt && [ ! -e $how.h5.partial ] &&
-		   h5diff full6.h5 $how.h5 /state /state >/dev/null 2>&1; then
-			ok "--resume of it: /state identical to the uninterrupted run's (h5diff, exact)"
+		   h5diff full6.h5 $how.h5 /state /state >/dev/null 2>&1 &&
+		   [ "$(attr $how.h5 /scene/max_top_energy)" = 0.001 ]; then
+			ok "--resume of it with the default bound: /state identical to the uninterrupted run's (h5diff, exact), /scene@max_top_energy 0.001"
 		else nok "--resume of the uneven partial ($how): /state identical to the uninterrupted run's" \
 			"$(cat err.txt)"; fi
 		l=$(rows $how.h5 t)

@@ -172,11 +172,11 @@ if [ -x "$craft" ]; then
 	"$craft" attr run.h5 om-inf.h5 /scene omega inf &&
 	"$craft" attr mom.h5 mom-om.h5 /moments omega -1 ||
 		echo "Bail out! tests/fuzz/craft could not write the scene files"
-	file shcap-moments "a run whose /scene has Ca = NaN" "shcap-moments: ca-nan.h5: /scene: " \
+	file shcap-moments "a run whose /scene has Ca = NaN" "shcap-moments: ca-nan.h5: /scene@ca = nan is outside [1e-06, 1000] (shcap-step --ca)" \
 		-q -o out.h5 ca-nan.h5
-	file shcap-moments "a run whose /scene has Ca = 0" "shcap-moments: ca-0.h5: /scene: " \
+	file shcap-moments "a run whose /scene has Ca = 0" "shcap-moments: ca-0.h5: /scene@ca = 0 is outside [1e-06, 1000]" \
 		-q -o out.h5 ca-0.h5
-	file shcap-moments "a run whose /scene has Omega = inf" "shcap-moments: om-inf.h5: /scene: " \
+	file shcap-moments "a run whose /scene has Omega = inf" "shcap-moments: om-inf.h5: /scene@omega = inf is outside [0, 1000]" \
 		-q -o out.h5 om-inf.h5
 	file shcap-lag "moments whose /moments@omega is -1" "shcap-lag: mom-om.h5: " \
 		-q -o out.h5 mom-om.h5
@@ -184,6 +184,68 @@ else
 	for d in "mesh files through the wall" "scene files out of range"; do
 		skip "no $craft (make unit builds it) for $d"
 	done
+fi
+
+# ---- every attribute of /scene: out of range, of the wrong kind, missing ----
+# Each is refused by the one reader (lib/scene.c) in every tool that reads a run: exit
+# 1, one line naming the file and the attribute, nothing written. scene_bad FILE ATTR
+# checks shcap-moments and shcap-export on FILE.
+scene_bad() {
+	for tool in shcap-moments shcap-export; do
+		rm -f out.h5 out.h5.partial out.xmf out.fields.h5 stderr.txt
+		if [ $tool = shcap-moments ]; then timeout 20 "$BIN/$tool" -q -o out.h5 "$1" 2>stderr.txt
+		else timeout 20 "$BIN/$tool" -q -o out.xmf "$1" 2>stderr.txt; fi
+		rc=$?
+		l1=$(sed -n 1p stderr.txt)
+		case $l1 in "$tool: $1: "*"$2"*) good=1 ;; *) good=0 ;; esac
+		if [ $rc -eq 1 ] && [ $good -eq 1 ] && [ "$(wc -l < stderr.txt)" -eq 1 ] &&
+		   [ ! -e out.h5 ] && [ ! -e out.xmf ] && [ ! -e out.fields.h5 ]; then
+			ok "$tool, /scene@$2 $3: exit 1, '$l1'"
+		else nok "$tool, /scene@$2 $3: exit 1, the file and the attribute named" \
+			"exit $rc" "$(cat stderr.txt)"; fi
+	done
+}
+if [ -x "$craft" ] && [ -e run.h5 ]; then
+	# ATTR KIND BELOW ABOVE: the reals just outside their ranges (shcap-step's options)
+	while read -r a kind lo hi; do
+		nan=nan; [ $kind = attr-int ] && nan= # an integer cannot be nan
+		for v in $lo $hi $nan; do
+			"$craft" $kind run.h5 s.h5 /scene "$a" "$v" || echo "Bail out! craft $a $v"
+			scene_bad s.h5 "$a" "= $v (out of range)"
+		done
+		"$craft" attr-string run.h5 s.h5 /scene "$a" 1 || echo "Bail out! craft $a string"
+		scene_bad s.h5 "$a" "a string"
+		"$craft" attr-delete run.h5 s.h5 /scene "$a" || echo "Bail out! craft delete $a"
+		scene_bad s.h5 "$a" "missing"
+	done <<-EOF
+	ca attr 9e-7 1001
+	omega attr -1e-9 1001
+	skalak_c attr -1 10001
+	height attr -0.5 2e6
+	t_end attr 0 2e7
+	dt_out attr 0 2e7
+	tol attr 0 0.2
+	max_volume_drift attr 0 2
+	max_top_energy attr 0 2
+	min_step attr 0 2
+	wall attr-int -1 2
+	EOF
+	# quad_tol may be missing (files of 0.1.0 integrate at the fine degree)
+	for v in -1e-9 0.2 nan; do
+		"$craft" attr run.h5 s.h5 /scene quad_tol "$v" && scene_bad s.h5 quad_tol "= $v"
+	done
+	"$craft" attr-string run.h5 s.h5 /scene quad_tol 1e-5 && scene_bad s.h5 quad_tol "a string"
+	"$craft" attr run.h5 s.h5 /scene wall 0.5 && scene_bad s.h5 wall "0.5 (not an integer)"
+	for a in law method; do
+		"$craft" attr-string run.h5 s.h5 /scene $a imex5 && scene_bad s.h5 $a "'imex5' (unknown)"
+		"$craft" attr run.h5 s.h5 /scene $a 1 && scene_bad s.h5 $a "a number"
+		"$craft" attr-delete run.h5 s.h5 /scene $a && scene_bad s.h5 $a "missing"
+	done
+	# the crash of issue 10: Skalak with C = -1 made shcap-moments exit 139
+	"$craft" attr-string run.h5 sk.h5 /scene law skalak &&
+	"$craft" attr sk.h5 s.h5 /scene skalak_c -1 && scene_bad s.h5 skalak_c "-1 with law skalak"
+else
+	nok "crafted /scene attributes: no $craft or no run.h5 (both are made above)"
 fi
 
 echo "1..$n"

@@ -9,6 +9,10 @@
  *                             /state/t (a copy of their last row)
  *   craft attr IN OUT OBJ NAME V  IN copied with the number attribute OBJ@NAME set to V
  *                             (nan and inf allowed): a scene or moments out of range
+ *   craft attr-int IN OUT OBJ NAME V     the same with an integer attribute
+ *   craft attr-string IN OUT OBJ NAME S  the same with a string attribute (a number
+ *                             given as text: the wrong kind)
+ *   craft attr-delete IN OUT OBJ NAME    IN copied without attribute OBJ@NAME
  *   craft series OUT short    /state/x and /state/u one row shorter than /state/t and
  *                             /state/h (a damaged file; the resume realigns on the
  *                             shortest series)
@@ -87,13 +91,27 @@ static int series(const char *out, const char *how)
 	return 0;
 }
 
-static int attr(const char *in, const char *out, const char *obj, const char *name,
-                const char *value)
+/* Set (double, int, string) or delete OBJ@NAME in g. */
+static int set_attr(shcap_h5 *g, const char *kind, const char *obj, const char *name,
+                    const char *value)
+{
+	if (!strcmp(kind, "attr"))
+		return shcap_h5_set_double(g, obj, name, strtod(value, NULL), NULL);
+	if (!strcmp(kind, "attr-int"))
+		return shcap_h5_set_int(g, obj, name, strtol(value, NULL, 10), NULL);
+	if (!strcmp(kind, "attr-string"))
+		return shcap_h5_set_string(g, obj, name, value);
+	if (H5Adelete_by_name(shcap_h5_id(g), obj, name, H5P_DEFAULT) < 0)
+		return shcap_error(SHCAP_EFORMAT, "cannot delete %s@%s", obj, name);
+	return 0;
+}
+
+static int attr(const char *kind, const char *in, const char *out, const char *obj,
+                const char *name, const char *value)
 {
 	static const char *groups[] = { "/mesh", "/scene", "/state", "/run", "/moments", "/lag" };
 	shcap_h5 *f, *g;
 	char *hist = NULL;
-	double v = strtod(value, NULL);
 	int st = 0;
 
 	if ((st = shcap_h5_open(in, &f)) || (st = shcap_h5_create(out, &g)))
@@ -105,7 +123,7 @@ static int attr(const char *in, const char *out, const char *obj, const char *na
 	    !(st = shcap_h5_get_string(f, "/", "history", &hist)))
 		st = shcap_h5_set_string(g, "/", "history", hist);
 	free(hist);
-	if (st || (st = shcap_h5_set_double(g, obj, name, v, NULL)) || (st = shcap_h5_commit(g)))
+	if (st || (st = set_attr(g, kind, obj, name, value)) || (st = shcap_h5_commit(g)))
 		return fail(out, st);
 	shcap_h5_close(f);
 	return 0;
@@ -123,12 +141,16 @@ int main(int argc, char **argv)
 			return fail(argv[4], 0);
 		return wall(argv[2], argv[3], h, !strcmp(argv[1], "wall-surface"));
 	}
-	if (argc == 7 && !strcmp(argv[1], "attr"))
-		return attr(argv[2], argv[3], argv[4], argv[5], argv[6]);
+	if (argc == 7 && (!strcmp(argv[1], "attr") || !strcmp(argv[1], "attr-int") ||
+	                  !strcmp(argv[1], "attr-string")))
+		return attr(argv[1], argv[2], argv[3], argv[4], argv[5], argv[6]);
+	if (argc == 6 && !strcmp(argv[1], "attr-delete"))
+		return attr(argv[1], argv[2], argv[3], argv[4], argv[5], NULL);
 	if (argc == 4 && !strcmp(argv[1], "series") &&
 	    (!strcmp(argv[3], "extra") || !strcmp(argv[3], "short")))
 		return series(argv[2], argv[3]);
-	fprintf(stderr, "usage: craft wall|wall-surface IN OUT H | craft attr IN OUT OBJ NAME V |\n"
-	                "       craft series OUT extra|short\n");
+	fprintf(stderr, "usage: craft wall|wall-surface IN OUT H |\n"
+	                "       craft attr|attr-int|attr-string IN OUT OBJ NAME V |\n"
+	                "       craft attr-delete IN OUT OBJ NAME | craft series OUT extra|short\n");
 	return 2;
 }
