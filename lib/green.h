@@ -69,6 +69,14 @@
 
 #include <math.h>
 
+/* The double-layer kernels are long enough that GCC's -O2 heuristics would call rather
+ * than inline them, which also stops the vectorisation of the caller's loop; force it. */
+#if defined(__GNUC__)
+#define SHCAP_GREEN_HOT inline __attribute__((always_inline))
+#else
+#define SHCAP_GREEN_HOT inline
+#endif
+
 /* Free-space Stokeslet G0_ij(r) = δ_ij/|r| + r_i r_j/|r|³ at separation r = x − y (r ≠ 0).
  * r[3] in length, G[9] in 1/length. */
 inline void shcap_green_stokeslet(const double r[3], double G[9])
@@ -247,7 +255,7 @@ inline void shcap_green_blake_stress(const double x[3], const double y[3], doubl
 /* Free-space double-layer kernel D0_ji = T0_ijk(x − x0) n_k = 6 (r·n) r_i r_j/|r|⁵ with
  * r = x0 − x target minus source (r ≠ 0), n[3] the unit normal at the source x:
  * w_j(x0) = Σ_i D[3*j + i] u_i(x) (a symmetric matrix here). D[9] in 1/length². */
-inline void shcap_green_double_layer(const double r[3], const double n[3], double D[9])
+SHCAP_GREEN_HOT void shcap_green_double_layer(const double r[3], const double n[3], double D[9])
 {
 	const double r0 = r[0], r1 = r[1], r2 = r[2];
 	const double ir2 = 1.0 / (r0 * r0 + r1 * r1 + r2 * r2);
@@ -270,7 +278,7 @@ inline void shcap_green_double_layer(const double r[3], const double n[3], doubl
  *     D^img_ji = R_i R_j Rn (6/R⁵ − 60 h x_w D_jj/R⁷)
  *              + 12h D_jj/R⁵ [x_w Rn δ_ij + x_w n_j R_i − h n_i R_j + δ_jw R_i Rn],
  * smooth for both points on or above the wall, x = x0 included. D[3*j + i], 1/length². */
-inline void shcap_green_blake_double_layer_image(const double x0[3], const double x[3],
+SHCAP_GREEN_HOT void shcap_green_blake_double_layer_image(const double x0[3], const double x[3],
                                                  const double n[3], double D[9])
 {
 	const double h = x0[1], xw = x[1];
@@ -303,7 +311,7 @@ inline void shcap_green_blake_double_layer_image(const double x0[3], const doubl
  * image: velocity at the target x0 (index j) of a double-layer element at the source x
  * with unit normal n; zero for x0 on the wall. x0[1] > 0, x[1] ≥ 0, x ≠ x0.
  * D[3*j + i] in 1/length². */
-inline void shcap_green_blake_double_layer(const double x0[3], const double x[3],
+SHCAP_GREEN_HOT void shcap_green_blake_double_layer(const double x0[3], const double x[3],
                                            const double n[3], double D[9])
 {
 	const double r[3] = { x0[0] - x[0], x0[1] - x[1], x0[2] - x[2] };
