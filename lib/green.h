@@ -12,21 +12,22 @@
  * are not inlined. They cannot fail and return nothing; outside their domain (stated per
  * function) they return inf/nan entries, never an error. Outputs may alias inputs.
  *
- * ---- Pressure and stress (Pozrikidis 1992, §2.2 and §2.5 normalisation) ----
+ * ---- Pressure and stress (the normalisation of Pozrikidis 1992, ch. 2) ----
  * The flow of the point force F at the pole y, viscosity μ, has
  *     u_i(x) = S_ij(x, y) F_j/(8πμ),  p(x) = P_j(x, y) F_j/(8π),  σ_ik(x) = T_ijk(x, y) F_j/(8π),
  *     T_ijk = −δ_ik P_j + ∂S_ij/∂x_k + ∂S_kj/∂x_i,       ∂T_ijk/∂x_k = −8π δ_ij δ(x − y).
  * Index j is the force index (at the pole y); i and k are the indices of the stress at the
  * field point x (T_ijk = T_kji). Stress tensors are stored T[9*i + 3*j + k] (1/length²),
  * pressure vectors P[j] (1/length²). Free space, r = x − y:
- *     P0_j = 2 r_j/r³,   T0_ijk = −6 r_i r_j r_k/r⁵                  (Pozrikidis 1992, §2.2).
+ *     P0_j = 2 r_j/r³,   T0_ijk = −6 r_i r_j r_k/r⁵                   (Pozrikidis 1992, ch. 2).
  * Blake (1971): the image system at y* = (y_0, −y_1, y_2), R = x − y*, h = y_1 (pole
  * height), x_w = x_1 = R_w − h (field height), D = diag(1, −1, 1), is a Stokeslet −F, a
  * Stokes doublet −2h D_jj ∂_j G0_iw and a source dipole 2h² D_jj ∂_j(R_i/R³) (DESIGN §2:
  * S = G0(r) − G0(R) + 2h D_jj ∂φ_i/∂R_j). The source dipole is a potential flow, no
  * pressure; the rest carries the Stokeslet's pressure, so
  *     P^B_j = 2 r_j/r³ − 2 R_j/R³ − 4h D_jj ∂_j(R_w/R³)
- *           = 2 r_j/r³ − 2 R_j/R³ − 4h D_jj (δ_jw/R³ − 3 R_w R_j/R⁵)      (Blake 1971),
+ *           = 2 r_j/r³ − 2 R_j/R³ − 4h D_jj (δ_jw/R³ − 3 R_w R_j/R⁵)    (Blake 1971, J. Fluid
+ *                                                                       Mech. 70, 303),
  * and differentiating the three image singularities (h T^dipole + T^doublet, with
  * R_w − h = x_w collapsing the h terms) gives the image stress
  *     T^B_ijk − T0_ijk(r) = 6 R_i R_j R_k/R⁵
@@ -34,13 +35,13 @@
  *                      − 5 x_w R_i R_j R_k/R⁷ }                         (no sum over j in D_jj).
  * It is symmetric in i, k and traceless up to the pressure: T_iji = −3 P_j.
  *
- * ---- The double layer (Pozrikidis 1992, §2.3, §4.1, §5.3) ----
+ * ---- The double layer (Pozrikidis 1992, ch. 2, 4 and 5) ----
  * A closed surface S above the wall, n its outward unit normal, x0 the target. The
  * reciprocal theorem for a Stokes flow (u, σ) of viscosity μ inside S, f = σ·n, gives
  *     8π u_j(x0) [x0 inside], 4π u_j(x0) [on S, PV], 0 [outside]
  *         = (1/μ) ∫ f_i S_ij(x, x0) dS(x) − ∫ u_i T_ijk(x, x0) n_k(x) dS(x),
- * and for a flow outside S decaying at infinity (the wall adds nothing: S and u vanish
- * there), with f = σ·n the traction of the outer fluid on S,
+ * and for a flow outside S decaying at infinity and vanishing on the wall (the wall's
+ * integral is zero: S(x, x0) and u vanish there), f = σ·n the outer fluid's traction,
  *     8π u_j(x0) [outside], 4π u_j(x0) [on S, PV], 0 [inside]
  *         = −(1/μ) ∫ f_i S_ij(x, x0) dS(x) + ∫ u_i T_ijk(x, x0) n_k(x) dS(x).
  * With u = const (f = 0) the first is the rigid-motion identity
@@ -52,17 +53,25 @@
  * is the flow of a stresslet and a source at x (Lorentz reciprocity): solenoidal in x0
  * and, for Blake, zero for x0 on the wall. Free space, r = x0 − x (note the sign):
  *     D0_ji = 6 (r·n) r_i r_j/r⁵,
- * bounded but direction-dependent as x → x0 on a smooth surface (r·n = O(r²)).
+ * O(1/r) as x → x0 on a smooth surface (r·n = O(r²)), a singularity of the Stokeslet's
+ * kind (on a sphere of radius a, r·n = −r²/(2a) and D0 = −(3/a) r r/r³ exactly), so the
+ * polar rotation of stokes.c applies to it as to G0; t-doublelayer.c integrates it on the
+ * surface with plain Gauss-Legendre in the polar angle of a rotated grid (2e-12 at 32
+ * nodes on a deformed sphere). The image part is smooth on and above the wall but, at
+ * the mirror point, one order more singular than the image velocity (1/R² against 1/R):
+ * the near-wall degree rule of stokes.c is to be measured again for it.
  * Adding the outer equation and λ times the inner one (inner viscosity λμ) at x0 on S,
  * with the load f = ∇s·τ that the membrane exerts on the fluid (f = −(σ_out − σ_in)·n),
  * gives the second-kind equation of a capsule or drop with viscosity ratio λ, in shcap's
- * units (μ = 1, f in Gs/a, hence 1/Ca; Pozrikidis (1992) §5.3 with his Δf = −f):
+ * units (μ = 1, f in Gs/a, hence 1/Ca; the drop equation of Pozrikidis (1992) ch. 5
+ * with his Δf = −f):
  *     u(x0) = 2/(1+λ) u∞(x0) + 1/(4π(1+λ) Ca) ∫ S(x0, x)·f(x) dS(x)
  *           + (1−λ)/(4π(1+λ)) PV ∫ D(x0, x; n(x))·u(x) dS(x),
  * S Blake's tensor (or G0), D the matching double-layer kernel; λ = 1 is DESIGN §2. Rigid
  * motions are eigenfunctions of (1/4π) PV ∫ D·u dS with eigenvalue −1 and n is one of
  * its adjoint with eigenvalue +1 (∫ n_j(x0) D_ji(x0, x) dS(x0) = 4π n_i(x)), the modes
- * that make the equation nearly singular as λ → ∞ and λ → 0 (Pozrikidis 1992, §6.3-6.4).
+ * that make the equation nearly singular as λ → ∞ (its eigenvalue 2/(1+λ)) and λ → 0
+ * (2λ/(1+λ)); their deflation: Pozrikidis (1992) ch. 6, Power & Miranda (1987).
  * tests/unit/t-green.c and t-doublelayer.c check every statement of this comment. */
 #ifndef SHCAP_GREEN_H
 #define SHCAP_GREEN_H
