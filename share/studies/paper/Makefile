@@ -161,7 +161,7 @@ $(RESULTS)/%.png: $(GPDIR)/paper/%.gp $(GPDIR)/shcap.gp $(TABLES) | check-gnuplo
 	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $<
 	@echo "wrote $@"
 
-$(RESULTS)/REPORT.md: $(TABLES) $(HERE)/report.sh $(HERE)/analyse.awk
+$(RESULTS)/REPORT.md: $(TABLES) $(HERE)/report.sh $(HERE)/analyse.awk $(HERE)/compare.sh
 	@sh $(HERE)/report.sh $(RESULTS) "$(SET)" "p = $(P), tol = $(TOL), $(METHOD), $(NPER) periods, $(SKIP) skipped" > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"

@@ -224,3 +224,10 @@ Tables: \`cases.tsv\` (one line per run: the shcap-lag line, run time, steps),
 \`series.tsv\` (the time series of Figs 2-4, 6, 11; gnuplot \`index "[case]"\`),
 \`ca-opt.tsv\`, \`summary.tsv\` (every number above, by key).
 EOF
+
+# The full study's report ends with the quick study's numbers beside its own, when the
+# quick study has been run too.
+if [ "$SET" = full ] && [ -f "$R/../results-quick/summary.tsv" ]; then
+    echo
+    sh "$(dirname "$0")/compare.sh" "$R/../results-quick" "$R"
+fi
