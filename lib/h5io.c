@@ -3,6 +3,8 @@
  * layout: shcap(5). Every HDF5 call is checked; handles are released at one done:. */
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -781,131 +783,299 @@ int shcap_h5_has_attr(shcap_h5 *f, const char *obj, const char *name)
 	return e > 0;
 }
 
-/* Open scalar attribute name of obj; its type class in *cls. */
-static int attr_open(shcap_h5 *f, const char *obj, const char *name, hid_t *oid, hid_t *a,
-                     H5T_class_t *cls)
+/* ---- reading one value, whatever its encoding ----
+ *
+ * Files edited or made by other HDF5 writers (h5py above all) store the same value in
+ * many encodings, all of which the getters accept: numbers as any integer or floating
+ * type (of any size and byte order), strings fixed-length with any padding or
+ * variable-length, ASCII or UTF-8; each scalar or an array of one element. One reader
+ * does it for attributes and datasets alike (struct value). */
+
+/* An attribute or a dataset that holds one value, named for messages as "attribute
+ * law of /scene" or "dataset /scene/law". */
+struct value {
+	hid_t id;
+	int attr;
+	char what[300];
+};
+
+static herr_t value_read(const struct value *v, hid_t mtype, void *buf)
 {
-	hid_t sp = -1, t = -1;
+	if (v->attr)
+		return H5Aread(v->id, mtype, buf);
+	return H5Dread(v->id, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+}
+
+static void value_close(struct value *v)
+{
+	if (v->id >= 0)
+		v->attr ? H5Aclose(v->id) : H5Dclose(v->id);
+	v->id = -1;
+}
+
+/* The value's type (the caller closes it); it must hold exactly one element. */
+static int value_type(const struct value *v, hid_t *type)
+{
+	hid_t sp = v->attr ? H5Aget_space(v->id) : H5Dget_space(v->id);
+	hssize_t np = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+	int st = 0;
+
+	*type = -1;
+	if (np < 0 || (*type = v->attr ? H5Aget_type(v->id) : H5Dget_type(v->id)) < 0)
+		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
+	else if (np != 1)
+		st = shcap_error(SHCAP_EFORMAT, "%s is not a single value", v->what);
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (st && *type >= 0) {
+		H5Tclose(*type);
+		*type = -1;
+	}
+	return st;
+}
+
+/* Open attribute name of obj as a value; *oid is obj, closed by the caller. */
+static int attr_value(shcap_h5 *f, const char *obj, const char *name, hid_t *oid,
+                      struct value *v)
+{
 	htri_t e;
 	int st;
 
-	*a = -1;
+	v->id = -1;
+	v->attr = 1;
+	snprintf(v->what, sizeof v->what, "attribute %s of %s", name, obj);
 	if ((st = open_obj(f, obj, ANY, oid)))
 		return st;
 	if ((e = H5Aexists(*oid, name)) < 0)
 		return shcap_h5_error(SHCAP_EFORMAT, "cannot read attributes of %s", obj);
 	if (!e)
 		return shcap_error(SHCAP_EFORMAT, "%s has no attribute %s", obj, name);
-	if ((*a = H5Aopen(*oid, name, H5P_DEFAULT)) < 0 || (sp = H5Aget_space(*a)) < 0 ||
-	    (t = H5Aget_type(*a)) < 0) {
-		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
+	if ((v->id = H5Aopen(*oid, name, H5P_DEFAULT)) < 0)
+		return shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
+	return 0;
+}
+
+/* The bytes of a fixed-length string of n bytes in buf without their padding: up to
+ * the first NUL (NULLTERM, NULLPAD; a NULLPAD string that fills its size has none),
+ * trailing spaces dropped (SPACEPAD). Terminates buf (n + 1 bytes). */
+static void strip_pad(char *buf, size_t n, H5T_str_t pad)
+{
+	char *nul = memchr(buf, 0, n);
+
+	if (nul)
+		n = nul - buf;
+	if (pad == H5T_STR_SPACEPAD)
+		while (n && buf[n - 1] == ' ')
+			n--;
+	buf[n] = 0;
+}
+
+/* Read the string held by v into *s (malloc'ed). The memory type copies the stored
+ * one's character set and padding, so that HDF5 converts nothing: it has no
+ * conversion between ASCII and UTF-8, and a NUL-terminated memory type would cut the
+ * last character of a string that fills its size. */
+static int read_string(const struct value *v, char **s)
+{
+	hid_t ft = -1, mt = -1;
+	H5T_str_t pad = H5T_STR_NULLTERM;
+	H5T_cset_t cset;
+	char *vs = NULL;
+	size_t n = 0;
+	htri_t var;
+	int st;
+
+	*s = NULL;
+	if ((st = value_type(v, &ft)))
+		return st;
+	if (H5Tget_class(ft) != H5T_STRING) {
+		st = shcap_error(SHCAP_EFORMAT, "%s is not a string", v->what);
 		goto done;
 	}
-	if (H5Sget_simple_extent_npoints(sp) != 1) {
-		st = shcap_error(SHCAP_EFORMAT, "attribute %s of %s is not a single value",
-		                 name, obj);
+	if ((var = H5Tis_variable_str(ft)) < 0 || (cset = H5Tget_cset(ft)) < 0 ||
+	    (!var && (!(n = H5Tget_size(ft)) || (pad = H5Tget_strpad(ft)) < 0)) ||
+	    (mt = H5Tcopy(H5T_C_S1)) < 0 || H5Tset_cset(mt, cset) < 0 ||
+	    H5Tset_size(mt, var ? H5T_VARIABLE : n) < 0 || (!var && H5Tset_strpad(mt, pad) < 0)) {
+		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
 		goto done;
 	}
-	*cls = H5Tget_class(t);
+	if (var) {
+		if (value_read(v, mt, &vs) < 0)
+			st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
+		else if (!(*s = strdup(vs ? vs : "")))
+			st = shcap_error(SHCAP_ENOMEM, "no memory for %s", v->what);
+		H5free_memory(vs); /* one string read with the default allocator */
+		goto done;
+	}
+	if (!(*s = malloc(n + 1)))
+		st = shcap_error(SHCAP_ENOMEM, "no memory for %s (%zu bytes)", v->what, n);
+	else if (value_read(v, mt, *s) < 0)
+		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
+	else
+		strip_pad(*s, n, pad);
+	if (st) {
+		free(*s);
+		*s = NULL;
+	}
 done:
-	if (t >= 0)
-		H5Tclose(t);
-	if (sp >= 0)
-		H5Sclose(sp);
+	if (mt >= 0)
+		H5Tclose(mt);
+	H5Tclose(ft);
 	return st;
 }
 
-static void attr_close(hid_t oid, hid_t a)
+/* A number read exactly: an integer type into *i (signed) or *u (unsigned, when
+ * is_unsigned), a floating type into *d (is_float). */
+struct number {
+	int is_float, is_unsigned;
+	long long i;
+	unsigned long long u;
+	double d;
+};
+
+/* The integer value of an enumeration of integers (h5py's booleans: an enum of int8,
+ * FALSE 0 and TRUE 1). HDF5 converts an enum to no other type, so the value is read
+ * as stored (in native order) and its base type converted. */
+static herr_t read_enum(const struct value *v, hid_t ft, struct number *x)
 {
-	if (a >= 0)
-		H5Aclose(a);
-	if (oid >= 0)
-		H5Oclose(oid);
+	hid_t mt = H5Tget_native_type(ft, H5T_DIR_DEFAULT), base = mt >= 0 ? H5Tget_super(mt) : -1;
+	long long buf[1] = { 0 }; /* room and alignment for the base type and the result */
+	herr_t r = -1;
+
+	if (base >= 0 && H5Tget_class(base) == H5T_INTEGER && H5Tget_size(mt) <= sizeof buf) {
+		x->is_unsigned = H5Tget_sign(base) == H5T_SGN_NONE;
+		if ((r = value_read(v, mt, buf)) >= 0)
+			r = H5Tconvert(base, x->is_unsigned ? H5T_NATIVE_ULLONG : H5T_NATIVE_LLONG, 1,
+			               buf, NULL, H5P_DEFAULT);
+		if (r >= 0 && x->is_unsigned)
+			memcpy(&x->u, buf, sizeof x->u);
+		else if (r >= 0)
+			memcpy(&x->i, buf, sizeof x->i);
+	}
+	if (base >= 0)
+		H5Tclose(base);
+	if (mt >= 0)
+		H5Tclose(mt);
+	return r;
+}
+
+/* Read the number held by v: any integer type up to 64 bits, an enumeration of them,
+ * any floating type. Integers are read into 64-bit integers of their own signedness:
+ * HDF5 converts an integer that does not fit its destination silently to the nearest
+ * bound, which would make a huge unsigned count LONG_MAX. */
+static int read_number(const struct value *v, struct number *x)
+{
+	H5T_class_t cls;
+	hid_t ft = -1;
+	herr_t r;
+	int st;
+
+	memset(x, 0, sizeof *x);
+	if ((st = value_type(v, &ft)))
+		return st;
+	cls = H5Tget_class(ft);
+	if (cls != H5T_FLOAT && cls != H5T_INTEGER && cls != H5T_ENUM) {
+		st = shcap_error(SHCAP_EFORMAT, "%s is not a number", v->what);
+	} else if (cls == H5T_INTEGER && H5Tget_precision(ft) > 64) {
+		st = shcap_error(SHCAP_EFORMAT, "%s is an integer of more than 64 bits", v->what);
+	} else {
+		x->is_float = cls == H5T_FLOAT;
+		x->is_unsigned = cls == H5T_INTEGER && H5Tget_sign(ft) == H5T_SGN_NONE;
+		if (cls == H5T_ENUM)
+			r = read_enum(v, ft, x);
+		else if (x->is_float)
+			r = value_read(v, H5T_NATIVE_DOUBLE, &x->d);
+		else if (x->is_unsigned)
+			r = value_read(v, H5T_NATIVE_ULLONG, &x->u);
+		else
+			r = value_read(v, H5T_NATIVE_LLONG, &x->i);
+		if (r < 0)
+			st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", v->what);
+	}
+	H5Tclose(ft);
+	return st;
+}
+
+static double number_double(const struct number *x)
+{
+	if (x->is_float)
+		return x->d;
+	return x->is_unsigned ? (double)x->u : (double)x->i;
+}
+
+/* The number as a long: an integer in range, or a float that is one exactly. */
+static int number_long(const struct value *v, const struct number *x, long *l)
+{
+	/* -(double)LONG_MIN is 2^63 exactly; (double)LONG_MAX would round up to it */
+	const double lo = (double)LONG_MIN, hi = -(double)LONG_MIN;
+	const char *range = "is outside the range of a long integer";
+
+	if (x->is_float && !(isfinite(x->d) && x->d == floor(x->d)))
+		return shcap_error(SHCAP_EFORMAT, "%s = %.17g is not an integer", v->what, x->d);
+	if (x->is_float && !(x->d >= lo && x->d < hi))
+		return shcap_error(SHCAP_EFORMAT, "%s = %.17g %s", v->what, x->d, range);
+	if (!x->is_float && x->is_unsigned && x->u > (unsigned long long)LONG_MAX)
+		return shcap_error(SHCAP_EFORMAT, "%s = %llu %s", v->what, x->u, range);
+	if (!x->is_float && !x->is_unsigned && (x->i < LONG_MIN || x->i > LONG_MAX))
+		return shcap_error(SHCAP_EFORMAT, "%s = %lld %s", v->what, x->i, range);
+	*l = x->is_float ? (long)x->d : x->is_unsigned ? (long)x->u : (long)x->i;
+	return 0;
 }
 
 int shcap_h5_get_double(shcap_h5 *f, const char *obj, const char *name, double *v)
 {
-	hid_t oid = -1, a = -1;
-	H5T_class_t cls;
+	struct value a;
+	struct number x;
+	hid_t oid = -1;
 	int st;
 
-	if (!(st = attr_open(f, obj, name, &oid, &a, &cls))) {
-		if (cls != H5T_FLOAT && cls != H5T_INTEGER)
-			st = shcap_error(SHCAP_EFORMAT, "attribute %s of %s is not a number",
-			                 name, obj);
-		else if (H5Aread(a, H5T_NATIVE_DOUBLE, v) < 0)
-			st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
-	}
-	attr_close(oid, a);
+	if (!(st = attr_value(f, obj, name, &oid, &a)) && !(st = read_number(&a, &x)))
+		*v = number_double(&x);
+	value_close(&a);
+	if (oid >= 0)
+		H5Oclose(oid);
 	return st;
 }
 
 int shcap_h5_get_int(shcap_h5 *f, const char *obj, const char *name, long *v)
 {
-	hid_t oid = -1, a = -1;
-	H5T_class_t cls;
+	struct value a;
+	struct number x;
+	hid_t oid = -1;
 	int st;
 
-	if (!(st = attr_open(f, obj, name, &oid, &a, &cls))) {
-		if (cls != H5T_INTEGER)
-			st = shcap_error(SHCAP_EFORMAT, "attribute %s of %s is not an integer",
-			                 name, obj);
-		else if (H5Aread(a, H5T_NATIVE_LONG, v) < 0)
-			st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
-	}
-	attr_close(oid, a);
+	if (!(st = attr_value(f, obj, name, &oid, &a)) && !(st = read_number(&a, &x)))
+		st = number_long(&a, &x, v);
+	value_close(&a);
+	if (oid >= 0)
+		H5Oclose(oid);
 	return st;
 }
 
 int shcap_h5_get_string(shcap_h5 *f, const char *obj, const char *name, char **s)
 {
-	hid_t oid = -1, a = -1, ft = -1, mt = -1;
-	H5T_class_t cls;
-	char *vs = NULL;
-	size_t n;
-	htri_t var;
+	struct value a;
+	hid_t oid = -1;
 	int st;
 
 	*s = NULL;
-	if ((st = attr_open(f, obj, name, &oid, &a, &cls)))
-		goto done;
-	if (cls != H5T_STRING) {
-		st = shcap_error(SHCAP_EFORMAT, "attribute %s of %s is not a string", name, obj);
-		goto done;
-	}
-	if ((ft = H5Aget_type(a)) < 0 || (var = H5Tis_variable_str(ft)) < 0 ||
-	    (mt = H5Tcopy(H5T_C_S1)) < 0) {
-		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
-		goto done;
-	}
-	if (var) { /* as written by h5py and others */
-		if (H5Tset_size(mt, H5T_VARIABLE) < 0 || H5Aread(a, mt, &vs) < 0) {
-			st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
-			goto done;
-		}
-		if (!(*s = strdup(vs ? vs : "")))
-			st = shcap_error(SHCAP_ENOMEM, "no memory for attribute %s", name);
-		H5free_memory(vs);
-		goto done;
-	}
-	n = H5Tget_size(ft);
-	if (!(*s = malloc(n + 1))) {
-		st = shcap_error(SHCAP_ENOMEM, "no memory for attribute %s", name);
-		goto done;
-	}
-	if (H5Tset_size(mt, n) < 0 || H5Aread(a, mt, *s) < 0) {
-		free(*s);
-		*s = NULL;
-		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read attribute %s of %s", name, obj);
-		goto done;
-	}
-	(*s)[n] = 0;
-done:
-	if (mt >= 0)
-		H5Tclose(mt);
-	if (ft >= 0)
-		H5Tclose(ft);
-	attr_close(oid, a);
+	if (!(st = attr_value(f, obj, name, &oid, &a)))
+		st = read_string(&a, s);
+	value_close(&a);
+	if (oid >= 0)
+		H5Oclose(oid);
+	return st;
+}
+
+int shcap_h5_read_string(shcap_h5 *f, const char *path, char **s)
+{
+	struct value d = { .id = -1, .attr = 0 };
+	int st;
+
+	*s = NULL;
+	snprintf(d.what, sizeof d.what, "dataset %s", path);
+	if (!(st = open_obj(f, path, DATASET, &d.id)))
+		st = read_string(&d, s);
+	value_close(&d);
 	return st;
 }
 

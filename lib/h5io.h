@@ -98,12 +98,20 @@ int shcap_h5_set_double(shcap_h5 *f, const char *obj, const char *name, double v
 int shcap_h5_set_int(shcap_h5 *f, const char *obj, const char *name, long v,
                      const char *units);
 int shcap_h5_set_string(shcap_h5 *f, const char *obj, const char *name, const char *s);
-/* Getting fails with SHCAP_EFORMAT when the attribute is missing, not scalar, or not
- * of the kind asked for (an integer attribute reads as a double, not vice versa). */
+/* Getting takes a value in any encoding another HDF5 writer (h5py, a Fortran code) may
+ * have used, scalar or an array of one element: a number of any integer type up to 64
+ * bits or any floating type, of any size and byte order; a string of fixed length
+ * with any padding (NULLTERM, NULLPAD, SPACEPAD; the padding is dropped) or of variable
+ * length, ASCII or UTF-8 (its bytes as stored). It fails with SHCAP_EFORMAT when the
+ * attribute is missing, holds more or fewer than one element, or is not of the kind
+ * asked for: get_int takes a floating value only when it is an integer exactly, and no
+ * value outside the range of a long. */
 int shcap_h5_get_double(shcap_h5 *f, const char *obj, const char *name, double *v);
 int shcap_h5_get_int(shcap_h5 *f, const char *obj, const char *name, long *v);
 /* *s is malloc'ed, the caller frees it. */
 int shcap_h5_get_string(shcap_h5 *f, const char *obj, const char *name, char **s);
+/* The string held by dataset path (one element, any encoding as above); *s malloc'ed. */
+int shcap_h5_read_string(shcap_h5 *f, const char *path, char **s);
 /* 1 when object obj has attribute name, 0 otherwise. */
 int shcap_h5_has_attr(shcap_h5 *f, const char *obj, const char *name);
 

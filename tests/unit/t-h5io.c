@@ -2,6 +2,8 @@
  * and through a pipe as a file image); time series grow, shrink and resume after a
  * killed writer; every bad input gives its status and message; a failed or aborted
  * write leaves nothing under the final name; history accumulates. */
+#include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -493,6 +495,320 @@ static void test_history_and_copy(void)
 	unsetenv("SOURCE_DATE_EPOCH");
 }
 
+/* ---- values in the encodings of other writers (h5py, Fortran codes) ---- */
+
+/* Put one value of file type ftype (memory type mtype, from buf) as attribute name of
+ * /enc and as dataset /enc/name, in a dataspace of rank 0 (scalar) or rank dims of
+ * which the first holds n elements and the others 1. */
+static int raw_put(hid_t fid, const char *name, hid_t ftype, hid_t mtype, int rank,
+                   hsize_t n, const void *buf)
+{
+	hsize_t d[3] = { n, 1, 1 };
+	hid_t g = -1, sp = -1, a = -1, ds = -1;
+	int bad;
+
+	bad = (g = H5Gopen2(fid, "/enc", H5P_DEFAULT)) < 0 ||
+	      (sp = rank ? H5Screate_simple(rank, d, NULL) : H5Screate(H5S_SCALAR)) < 0 ||
+	      (a = H5Acreate2(g, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	      H5Awrite(a, mtype, buf) < 0 ||
+	      (ds = H5Dcreate2(g, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	      H5Dwrite(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0;
+	if (ds >= 0)
+		H5Dclose(ds);
+	if (a >= 0)
+		H5Aclose(a);
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (g >= 0)
+		H5Gclose(g);
+	return bad ? -1 : 0;
+}
+
+/* A string encoding: fixed length (text plus extra bytes of padding; at least 1 byte)
+ * with padding pad, or variable length (var); character set cset. */
+struct strenc {
+	const char *name;
+	int var;
+	H5T_str_t pad;
+	H5T_cset_t cset;
+	size_t extra;
+};
+
+static const struct strenc strencs[] = {
+	{ "fixed NULLTERM ASCII (shcap's own)", 0, H5T_STR_NULLTERM, H5T_CSET_ASCII, 1 },
+	{ "fixed NULLTERM UTF-8", 0, H5T_STR_NULLTERM, H5T_CSET_UTF8, 1 },
+	{ "fixed NULLPAD ASCII filling its size (h5py np.bytes_)", 0, H5T_STR_NULLPAD,
+	  H5T_CSET_ASCII, 0 },
+	{ "fixed NULLPAD ASCII with 4 bytes of padding", 0, H5T_STR_NULLPAD, H5T_CSET_ASCII, 4 },
+	{ "fixed NULLPAD UTF-8 filling its size (h5py string_dtype('utf-8', n))", 0,
+	  H5T_STR_NULLPAD, H5T_CSET_UTF8, 0 },
+	{ "fixed SPACEPAD ASCII filling its size", 0, H5T_STR_SPACEPAD, H5T_CSET_ASCII, 0 },
+	{ "fixed SPACEPAD ASCII with 5 spaces (Fortran)", 0, H5T_STR_SPACEPAD, H5T_CSET_ASCII, 5 },
+	{ "fixed SPACEPAD UTF-8 with 3 spaces", 0, H5T_STR_SPACEPAD, H5T_CSET_UTF8, 3 },
+	{ "variable-length ASCII (h5py bytes)", 1, H5T_STR_NULLTERM, H5T_CSET_ASCII, 0 },
+	{ "variable-length UTF-8 (h5py str)", 1, H5T_STR_NULLTERM, H5T_CSET_UTF8, 0 },
+};
+
+/* Store text in encoding e as /enc@name and /enc/name, rank 0, 1 or 2 (one element). */
+static int put_string(hid_t fid, const char *name, const struct strenc *e, int rank,
+                      const char *text)
+{
+	size_t len = strlen(text), size = len + e->extra ? len + e->extra : 1;
+	char *buf = malloc(size);
+	hid_t t = H5Tcopy(H5T_C_S1);
+	int bad;
+
+	if (!buf || t < 0) {
+		free(buf);
+		return -1;
+	}
+	memset(buf, e->pad == H5T_STR_SPACEPAD ? ' ' : 0, size);
+	memcpy(buf, text, len);
+	bad = H5Tset_cset(t, e->cset) < 0 || H5Tset_size(t, e->var ? H5T_VARIABLE : size) < 0 ||
+	      (!e->var && H5Tset_strpad(t, e->pad) < 0) ||
+	      raw_put(fid, name, t, t, rank, 1, e->var ? (const void *)&text : buf);
+	H5Tclose(t);
+	free(buf);
+	return bad ? -1 : 0;
+}
+
+/* A number encoding: file type ftype holding the value want, written from memory type
+ * mtype at buf. */
+struct numenc {
+	const char *name;
+	hid_t ftype, mtype;
+	const void *buf;
+	double want;
+};
+
+/* h5py's float16: IEEE half precision, little-endian */
+static hid_t half_type(void)
+{
+	hid_t t = H5Tcopy(H5T_IEEE_F32LE);
+
+	if (t >= 0 && (H5Tset_fields(t, 15, 10, 5, 0, 10) < 0 || H5Tset_size(t, 2) < 0 ||
+	               H5Tset_precision(t, 16) < 0 || H5Tset_ebias(t, 15) < 0)) {
+		H5Tclose(t);
+		return -1;
+	}
+	return t;
+}
+
+/* h5py's bool: an enum of int8 FALSE 0, TRUE 1 */
+static hid_t bool_type(void)
+{
+	hid_t t = H5Tenum_create(H5T_NATIVE_SCHAR);
+	signed char no = 0, yes = 1;
+
+	if (t >= 0 && (H5Tenum_insert(t, "FALSE", &no) < 0 || H5Tenum_insert(t, "TRUE", &yes) < 0)) {
+		H5Tclose(t);
+		return -1;
+	}
+	return t;
+}
+
+static void test_encoded_strings(shcap_h5 *f)
+{
+	static const char *shapes[] = { "scalar", "array [1]", "array [1][1]" };
+	const char *ascii = "neo-hookean law", *utf8 = "Skalak\xe2\x80\x93M\xc3\xbcller";
+	hid_t fid = shcap_h5_id(f);
+	char name[32], attr_path[64];
+	size_t i;
+	int rank;
+
+	for (i = 0; i < sizeof strencs / sizeof strencs[0]; i++)
+		for (rank = 0; rank < 3; rank++) {
+			const struct strenc *e = &strencs[i];
+			const char *text = e->cset == H5T_CSET_UTF8 ? utf8 : ascii;
+			char *a = NULL, *d = NULL;
+			int good;
+
+			snprintf(name, sizeof name, "s%zu_%d", i, rank);
+			snprintf(attr_path, sizeof attr_path, "/enc/%s", name);
+			if (put_string(fid, name, e, rank, text)) {
+				ok(0, "write a string %s", e->name);
+				continue;
+			}
+			good = !shcap_h5_get_string(f, "/enc", name, &a) && !strcmp(a, text);
+			if (!good)
+				printf("#   attribute: '%s' (%s)\n", a ? a : "", shcap_errmsg());
+			if (shcap_h5_read_string(f, attr_path, &d) || strcmp(d, text)) {
+				printf("#   dataset: '%s' (%s)\n", d ? d : "", shcap_errmsg());
+				good = 0;
+			}
+			ok(good, "string %s, %s: attribute and dataset read '%s'", e->name,
+			   shapes[rank], text);
+			free(a);
+			free(d);
+		}
+}
+
+static void test_encoded_numbers(shcap_h5 *f)
+{
+	static const signed char i8 = -7;
+	static const unsigned char u8 = 200;
+	static const short i16 = -300;
+	static const unsigned u32 = 4000000000u;
+	static const long long i64 = -123456789012LL;
+	static const unsigned long long u64 = 9223372036854775807ULL;
+	static const float half = 0.5f, f32 = 8;
+	static const double f64 = 16;
+	static const long double ld = 6;
+	static const signed char yes = 1;
+	hid_t fid = shcap_h5_id(f), ht = half_type(), bt = bool_type();
+	const struct numenc nums[] = {
+		{ "int8", H5T_STD_I8LE, H5T_NATIVE_SCHAR, &i8, -7 },
+		{ "uint8 big-endian", H5T_STD_U8BE, H5T_NATIVE_UCHAR, &u8, 200 },
+		{ "int16 big-endian", H5T_STD_I16BE, H5T_NATIVE_SHORT, &i16, -300 },
+		{ "uint32", H5T_STD_U32LE, H5T_NATIVE_UINT, &u32, 4000000000.0 },
+		{ "int64 big-endian", H5T_STD_I64BE, H5T_NATIVE_LLONG, &i64, -123456789012.0 },
+		{ "uint64 2^63 - 1", H5T_STD_U64LE, H5T_NATIVE_ULLONG, &u64, 9223372036854775807.0 },
+		{ "float16 (h5py)", ht, H5T_NATIVE_FLOAT, &half, 0.5 },
+		{ "float32 big-endian", H5T_IEEE_F32BE, H5T_NATIVE_FLOAT, &f32, 8 },
+		{ "float64 big-endian", H5T_IEEE_F64BE, H5T_NATIVE_DOUBLE, &f64, 16 },
+		{ "long double", H5T_NATIVE_LDOUBLE, H5T_NATIVE_LDOUBLE, &ld, 6 },
+		{ "bool (h5py's enum of int8)", bt, bt, &yes, 1 },
+	};
+	char name[32];
+	size_t i;
+	int rank;
+
+	for (i = 0; i < sizeof nums / sizeof nums[0]; i++)
+		for (rank = 0; rank < 2; rank++) {
+			const struct numenc *e = &nums[i];
+			double d = -1;
+			long l = -1;
+			int integral = e->want == floor(e->want) && fabs(e->want) < 1e18, good;
+
+			snprintf(name, sizeof name, "n%zu_%d", i, rank);
+			if (e->ftype < 0 || raw_put(fid, name, e->ftype, e->mtype, rank, 1, e->buf)) {
+				ok(0, "write a number %s", e->name);
+				continue;
+			}
+			good = !shcap_h5_get_double(f, "/enc", name, &d) && d == e->want;
+			if (!good)
+				printf("#   get_double: %.17g (%s)\n", d, shcap_errmsg());
+			if (integral && (shcap_h5_get_int(f, "/enc", name, &l) || l != (long)e->want)) {
+				printf("#   get_int: %ld (%s)\n", l, shcap_errmsg());
+				good = 0;
+			}
+			ok(good, "number %s, %s: get_double%s read %.17g", e->name,
+			   rank ? "array [1]" : "scalar", integral ? " and get_int" : "", e->want);
+		}
+	if (ht >= 0)
+		H5Tclose(ht);
+	if (bt >= 0)
+		H5Tclose(bt);
+}
+
+/* get_int of a floating or wide value that is no long: refused, saying why. */
+static void test_int_refusals(shcap_h5 *f)
+{
+	static const struct { const char *name; double v; const char *why; } fl[] = {
+		{ "f_half", 8.5, "= 8.5 is not an integer" },
+		{ "f_nan", NAN, "= nan is not an integer" },
+		{ "f_inf", INFINITY, "= inf is not an integer" },
+		{ "f_2p63", 9223372036854775808.0, "is outside the range of a long" },
+		{ "f_1e30", -1e30, "is outside the range of a long" },
+	};
+	static const unsigned long long big = 9223372036854775808ULL;
+	static const double lowest = -9223372036854775808.0;
+	hid_t fid = shcap_h5_id(f), wide = H5Tcopy(H5T_STD_I64LE);
+	unsigned char w16[16] = { 5 };
+	size_t i;
+	long l;
+	int st;
+
+	for (i = 0; i < sizeof fl / sizeof fl[0]; i++) {
+		if (raw_put(fid, fl[i].name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, 1, &fl[i].v)) {
+			ok(0, "write %s", fl[i].name);
+			continue;
+		}
+		st = shcap_h5_get_int(f, "/enc", fl[i].name, &l);
+		ok(st == SHCAP_EFORMAT && has_msg(fl[i].why), "get_int of the double %g: refused, "
+		   "'attribute %s of /enc %s'", fl[i].v, fl[i].name, fl[i].why);
+	}
+	st = raw_put(fid, "u_2p63", H5T_STD_U64LE, H5T_NATIVE_ULLONG, 0, 1, &big);
+	ok(!st && shcap_h5_get_int(f, "/enc", "u_2p63", &l) == SHCAP_EFORMAT &&
+	   has_msg("u_2p63 of /enc = 9223372036854775808 is outside the range of a long"),
+	   "get_int of the uint64 2^63: refused, not clipped to LONG_MAX");
+	ok(!shcap_h5_get_int(f, "/enc", "n5_0", &l) && l == LONG_MAX,
+	   "get_int of the uint64 2^63 - 1: LONG_MAX");
+	st = raw_put(fid, "f_low", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, 1, &lowest);
+	ok(!st && !shcap_h5_get_int(f, "/enc", "f_low", &l) && l == LONG_MIN,
+	   "get_int of the double -2^63 (integral, in range): LONG_MIN");
+	st = wide < 0 || H5Tset_size(wide, 16) < 0 || H5Tset_precision(wide, 128) < 0 ||
+	     raw_put(fid, "i128", wide, wide, 0, 1, w16);
+	ok(!st && shcap_h5_get_int(f, "/enc", "i128", &l) == SHCAP_EFORMAT &&
+	   has_msg("i128 of /enc is an integer of more than 64 bits"),
+	   "a 128-bit integer: refused, 'an integer of more than 64 bits'");
+	if (wide >= 0)
+		H5Tclose(wide);
+}
+
+/* Values that are not one string or one number: refused, saying why. */
+static void test_value_refusals(shcap_h5 *f)
+{
+	static const double two[2] = { 1, 2 };
+	static const char *texts[2] = { "a", "b" };
+	hid_t fid = shcap_h5_id(f), vt = H5Tcopy(H5T_C_S1), sp = -1, g = -1, a = -1;
+	char *s = NULL;
+	double d;
+	int st;
+
+	st = raw_put(fid, "two", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, 2, two);
+	ok(!st && shcap_h5_get_double(f, "/enc", "two", &d) == SHCAP_EFORMAT &&
+	   has_msg("attribute two of /enc is not a single value"),
+	   "two numbers: 'attribute two of /enc is not a single value'");
+	st = vt < 0 || H5Tset_size(vt, H5T_VARIABLE) < 0 ||
+	     raw_put(fid, "two_s", vt, vt, 1, 2, texts);
+	ok(!st && shcap_h5_get_string(f, "/enc", "two_s", &s) == SHCAP_EFORMAT && !s &&
+	   has_msg("not a single value"), "two strings: 'not a single value'");
+	ok(shcap_h5_read_string(f, "/enc/two_s", &s) == SHCAP_EFORMAT && !s &&
+	   has_msg("dataset /enc/two_s is not a single value"),
+	   "a dataset of two strings: 'dataset /enc/two_s is not a single value'");
+	/* h5py's h5py.Empty: an attribute with a null dataspace */
+	st = (g = H5Gopen2(fid, "/enc", H5P_DEFAULT)) < 0 || (sp = H5Screate(H5S_NULL)) < 0 ||
+	     (a = H5Acreate2(g, "empty", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT)) < 0;
+	ok(!st && shcap_h5_get_double(f, "/enc", "empty", &d) == SHCAP_EFORMAT &&
+	   has_msg("not a single value"), "an empty attribute (null dataspace): refused");
+	ok(shcap_h5_get_double(f, "/enc", "s9_0", &d) == SHCAP_EFORMAT &&
+	   has_msg("attribute s9_0 of /enc is not a number"), "a UTF-8 string is not a number");
+	ok(shcap_h5_get_string(f, "/enc", "n0_0", &s) == SHCAP_EFORMAT && !s &&
+	   has_msg("attribute n0_0 of /enc is not a string"), "an int8 is not a string");
+	ok(shcap_h5_read_string(f, "/enc/n0_0", &s) == SHCAP_EFORMAT && !s &&
+	   has_msg("dataset /enc/n0_0 is not a string"), "an int8 dataset is not a string");
+	ok(shcap_h5_read_string(f, "/enc", &s) == SHCAP_EFORMAT && has_msg("/enc is not a dataset"),
+	   "a group is not a string dataset");
+	if (a >= 0)
+		H5Aclose(a);
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (g >= 0)
+		H5Gclose(g);
+	if (vt >= 0)
+		H5Tclose(vt);
+}
+
+/* Written with the HDF5 C API in each encoding, read back through a file and through
+ * a pipe: the writers' own files are covered by check_sample. */
+static void test_encodings(void)
+{
+	const char *p = path("enc.h5");
+	shcap_h5 *f = NULL;
+
+	if (shcap_h5_create(p, &f) || shcap_h5_mkgroup(f, "/enc")) {
+		ok(0, "create a file for the encodings: %s", shcap_errmsg());
+		shcap_h5_abort(f);
+		return;
+	}
+	test_encoded_strings(f);
+	test_encoded_numbers(f);
+	test_int_refusals(f);
+	test_value_refusals(f);
+	shcap_h5_abort(f);
+}
+
 int main(void)
 {
 	snprintf(dir, sizeof dir, "/tmp/t-h5io.XXXXXX");
@@ -506,6 +822,7 @@ int main(void)
 	test_failed_writes();
 	test_series();
 	test_history_and_copy();
+	test_encodings();
 	{
 		char cmd[128];
 		snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
