@@ -12,6 +12,9 @@
  *   craft series OUT short    /state/x and /state/u one row shorter than /state/t and
  *                             /state/h (a damaged file; the resume realigns on the
  *                             shortest series)
+ *   craft encode FILE ENC     every attribute of FILE rewritten in place in encoding ENC
+ *                             (nullpad, spacepad, utf8, vlen, array, int-float, bool,
+ *                             narrow: below), as h5py and other writers store them
  * Exit 0, or 1 with a message. */
 #include <math.h>
 #include <stdio.h>
@@ -111,6 +114,215 @@ static int attr(const char *in, const char *out, const char *obj, const char *na
 	return 0;
 }
 
+/* ---- craft encode FILE ENC: the attributes of FILE as other writers store them ----
+ *
+ * Every attribute of every object of FILE (a file shcap wrote: fixed NUL-terminated
+ * ASCII strings, 64-bit integers and doubles) is rewritten in place, same name and
+ * value, in the encoding ENC:
+ *   nullpad    strings fixed-length NULLPAD ASCII filling their size, no NUL (h5py's
+ *              np.bytes_)
+ *   spacepad   strings fixed-length SPACEPAD ASCII of 16 bytes, longer ones filling
+ *              their size (a Fortran CHARACTER(LEN=16) where the text fits)
+ *   utf8       strings fixed-length NULLTERM UTF-8
+ *   vlen       strings variable-length UTF-8 (h5py's str)
+ *   array      every value an array of one element, strings variable-length UTF-8
+ *              (h5py: attrs[name] = [value])
+ *   int-float  integers as 64-bit floats (h5py: attrs['degree'] = 8.0)
+ *   bool       integers 0 and 1 as h5py's bool (an enum of int8 FALSE, TRUE)
+ *   narrow     integers as big-endian int32, doubles as big-endian float64 */
+
+enum { MAXATTR = 64, MAXOBJ = 4096 };
+
+struct names {
+	size_t n;
+	char *v[MAXOBJ];
+};
+
+static herr_t add_name(struct names *s, const char *name)
+{
+	if (s->n == MAXOBJ || !(s->v[s->n] = strdup(name)))
+		return -1;
+	s->n++;
+	return 0;
+}
+
+static herr_t link_cb(hid_t g, const char *name, const H5L_info_t *info, void *data)
+{
+	(void)g, (void)info;
+	return add_name(data, name);
+}
+
+static herr_t attr_cb(hid_t o, const char *name, const H5A_info_t *info, void *data)
+{
+	(void)o, (void)info;
+	return add_name(data, name);
+}
+
+static void free_names(struct names *s)
+{
+	while (s->n)
+		free(s->v[--s->n]);
+}
+
+/* An attribute as shcap writes it: a string, a 64-bit integer or a double. */
+struct plain {
+	H5T_class_t cls;
+	char *s;
+	long long i;
+	double d;
+	signed char b; /* the one byte of a bool */
+};
+
+static int read_plain(hid_t a, struct plain *p)
+{
+	hid_t t = H5Aget_type(a), mt = -1;
+	size_t n = H5Tget_size(t);
+	int bad = t < 0;
+
+	p->s = NULL;
+	p->cls = H5Tget_class(t);
+	if (p->cls == H5T_STRING && !H5Tis_variable_str(t) && (p->s = calloc(n + 1, 1)) &&
+	    (mt = H5Tcopy(H5T_C_S1)) >= 0 && H5Tset_size(mt, n + 1) >= 0)
+		bad = H5Aread(a, mt, p->s) < 0;
+	else if (p->cls == H5T_INTEGER)
+		bad = H5Aread(a, H5T_NATIVE_LLONG, &p->i) < 0;
+	else if (p->cls == H5T_FLOAT)
+		bad = H5Aread(a, H5T_NATIVE_DOUBLE, &p->d) < 0;
+	else
+		bad = 1;
+	if (mt >= 0)
+		H5Tclose(mt);
+	if (t >= 0)
+		H5Tclose(t);
+	return bad ? -1 : 0;
+}
+
+/* File type ft, memory type mt and buffer of string p in encoding enc; the padded
+ * text (malloc'ed) in *text. */
+static int encode_string(const char *enc, const struct plain *p, hid_t *ft, hid_t *mt,
+                         const void **buf, char **text)
+{
+	int var = !strcmp(enc, "vlen") || !strcmp(enc, "array");
+	int nullpad = !strcmp(enc, "nullpad"), spacepad = !strcmp(enc, "spacepad");
+	size_t len = strlen(p->s), size = len + 1;
+
+	if (nullpad) /* filling the size: no NUL (at least one byte) */
+		size = len ? len : 1;
+	if (spacepad) /* a Fortran CHARACTER(LEN=16), longer strings filling their size */
+		size = len > 16 ? len : 16;
+	if ((*ft = H5Tcopy(H5T_C_S1)) < 0 || !(*text = calloc(size + 1, 1)))
+		return -1;
+	memcpy(*text, p->s, len);
+	if (spacepad)
+		memset(*text + len, ' ', size - len);
+	*buf = var ? (const void *)&p->s : *text;
+	if (H5Tset_size(*ft, var ? H5T_VARIABLE : size) < 0 ||
+	    ((var || !strcmp(enc, "utf8")) && H5Tset_cset(*ft, H5T_CSET_UTF8) < 0) ||
+	    (nullpad && H5Tset_strpad(*ft, H5T_STR_NULLPAD) < 0) ||
+	    (spacepad && H5Tset_strpad(*ft, H5T_STR_SPACEPAD) < 0))
+		return -1;
+	return (*mt = H5Tcopy(*ft)) < 0 ? -1 : 0;
+}
+
+/* The same for the number p. */
+static int encode_number(const char *enc, struct plain *p, hid_t *ft, hid_t *mt,
+                         const void **buf)
+{
+	int narrow = !strcmp(enc, "narrow");
+	signed char no = 0, yes = 1;
+
+	if (p->cls == H5T_FLOAT) {
+		*buf = &p->d;
+		*ft = H5Tcopy(narrow ? H5T_IEEE_F64BE : H5T_IEEE_F64LE);
+		*mt = H5Tcopy(H5T_NATIVE_DOUBLE);
+	} else if (!strcmp(enc, "int-float")) {
+		p->d = (double)p->i;
+		*buf = &p->d;
+		*ft = H5Tcopy(H5T_IEEE_F64LE);
+		*mt = H5Tcopy(H5T_NATIVE_DOUBLE);
+	} else if (!strcmp(enc, "bool") && (p->i == 0 || p->i == 1)) {
+		p->b = (signed char)p->i;
+		*buf = &p->b;
+		if ((*ft = H5Tenum_create(H5T_STD_I8LE)) < 0 ||
+		    H5Tenum_insert(*ft, "FALSE", &no) < 0 || H5Tenum_insert(*ft, "TRUE", &yes) < 0)
+			return -1;
+		*mt = H5Tget_native_type(*ft, H5T_DIR_DEFAULT);
+	} else {
+		*buf = &p->i;
+		*ft = H5Tcopy(narrow ? H5T_STD_I32BE : H5T_STD_I64LE);
+		*mt = H5Tcopy(H5T_NATIVE_LLONG);
+	}
+	return *ft < 0 || *mt < 0 ? -1 : 0;
+}
+
+/* Rewrite attribute name of object o in encoding enc. */
+static int encode_attr(hid_t o, const char *name, const char *enc)
+{
+	hsize_t one = 1;
+	hid_t a = H5Aopen(o, name, H5P_DEFAULT), ft = -1, mt = -1, sp = -1;
+	struct plain p = { 0 };
+	const void *buf = NULL;
+	char *padded = NULL;
+	int bad;
+
+	bad = a < 0 || read_plain(a, &p) < 0;
+	if (a >= 0)
+		H5Aclose(a);
+	bad = bad ||
+	      (p.cls == H5T_STRING ? encode_string(enc, &p, &ft, &mt, &buf, &padded)
+	                           : encode_number(enc, &p, &ft, &mt, &buf)) < 0 ||
+	      H5Adelete(o, name) < 0 ||
+	      (sp = !strcmp(enc, "array") ? H5Screate_simple(1, &one, NULL)
+	                                  : H5Screate(H5S_SCALAR)) < 0 ||
+	      (a = H5Acreate2(o, name, ft, sp, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	      H5Awrite(a, mt, buf) < 0 || H5Aclose(a) < 0;
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (ft >= 0)
+		H5Tclose(ft);
+	if (mt >= 0)
+		H5Tclose(mt);
+	free(padded);
+	free(p.s);
+	return bad ? -1 : 0;
+}
+
+static int encode(const char *path, const char *enc)
+{
+	static const char *encs[] = { "nullpad", "spacepad", "utf8", "vlen", "array",
+	                              "int-float", "bool", "narrow" };
+	static struct names objs, attrs;
+	size_t i, k, known = 0;
+	hid_t fid, o;
+	int bad;
+
+	for (i = 0; i < sizeof encs / sizeof encs[0]; i++)
+		known |= !strcmp(enc, encs[i]);
+	if (!known)
+		return fail(enc, 0);
+	if ((fid = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT)) < 0)
+		return fail(path, 0);
+	bad = add_name(&objs, ".") < 0 ||
+	      H5Lvisit(fid, H5_INDEX_NAME, H5_ITER_INC, link_cb, &objs) < 0;
+	for (i = 0; !bad && i < objs.n; i++) {
+		if ((o = H5Oopen(fid, objs.v[i], H5P_DEFAULT)) < 0) {
+			bad = 1;
+			break;
+		}
+		bad = H5Aiterate2(o, H5_INDEX_NAME, H5_ITER_INC, NULL, attr_cb, &attrs) < 0;
+		for (k = 0; !bad && k < attrs.n; k++)
+			bad = encode_attr(o, attrs.v[k], enc) < 0;
+		free_names(&attrs);
+		H5Oclose(o);
+	}
+	free_names(&objs);
+	if (H5Fclose(fid) < 0 || bad) {
+		fprintf(stderr, "craft: %s: cannot rewrite the attributes as %s\n", path, enc);
+		return 1;
+	}
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
 	char *end;
@@ -125,10 +337,12 @@ int main(int argc, char **argv)
 	}
 	if (argc == 7 && !strcmp(argv[1], "attr"))
 		return attr(argv[2], argv[3], argv[4], argv[5], argv[6]);
+	if (argc == 4 && !strcmp(argv[1], "encode"))
+		return encode(argv[2], argv[3]);
 	if (argc == 4 && !strcmp(argv[1], "series") &&
 	    (!strcmp(argv[3], "extra") || !strcmp(argv[3], "short")))
 		return series(argv[2], argv[3]);
 	fprintf(stderr, "usage: craft wall|wall-surface IN OUT H | craft attr IN OUT OBJ NAME V |\n"
-	                "       craft series OUT extra|short\n");
+	                "       craft series OUT extra|short | craft encode FILE ENC\n");
 	return 2;
 }
