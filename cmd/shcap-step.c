@@ -293,8 +293,8 @@ int main(int argc, char **argv)
 	if (st)
 		tool_die(st, o.out, NULL);
 	tool_commit(out);
-	tool_note("%s: t = %g reached in %ld steps (%ld rejected), %ld evaluations, %.1f s",
-	          o.out, rep.t, rep.stats.steps, rep.stats.rejected, rep.stats.rhs_evals,
-	          rep.wall_seconds);
+	tool_note("%s: t = %g reached in %ld steps (%ld rejected), %ld evaluations, %.1f s; "
+	          "terms: %s", o.out, rep.t, rep.stats.steps, rep.stats.rejected,
+	          rep.stats.rhs_evals, rep.wall_seconds, rep.terms);
 	return 0;
 }

@@ -1,4 +1,5 @@
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,7 +41,16 @@ struct shcap_capsule {
 	double *u;        /* coarse grid: velocity, 3 x np */
 	double *vol;      /* fine grid scratch for the volume: 9 x nq + 3 x ncoef(q) */
 	long evals;
+	char terms[96];   /* shcap_capsule_terms */
 };
+
+/* The terms evaluated, for the record (/run@terms). */
+static void name_terms(shcap_capsule *c)
+{
+	snprintf(c->terms, sizeof c->terms, "single-layer%s %s",
+	         c->scene.wall ? " blake-image" : "",
+	         c->scene.law == SHCAP_LAW_SKALAK ? "skalak" : "neo-hookean");
+}
 
 /* The rungs for fine degree q and targets of degree p + 1. */
 static void set_levels(shcap_capsule *c)
@@ -75,6 +85,7 @@ shcap_capsule *shcap_capsule_alloc(int p, int q, const double *ref_coef,
 	}
 	c->p = p, c->q = q, c->scene = *scene;
 	c->quad_tol = SHCAP_CAPSULE_QUAD_TOL;
+	name_terms(c);
 	set_levels(c);
 	c->mem = shcap_membrane_alloc(p, q, ref_coef, scene->law, scene->skalak_c);
 	c->sht_p = c->mem ? shcap_sht_alloc(p + 1) : NULL;
@@ -310,5 +321,6 @@ double shcap_capsule_top_energy(int p, const double *x_coef)
 int shcap_capsule_degree(const shcap_capsule *c) { return c->p; }
 int shcap_capsule_fine_degree(const shcap_capsule *c) { return c->q; }
 const struct shcap_scene *shcap_capsule_scene(const shcap_capsule *c) { return &c->scene; }
+const char *shcap_capsule_terms(const shcap_capsule *c) { return c->terms; }
 const double *shcap_capsule_reference(const shcap_capsule *c) { return c->ref; }
 long shcap_capsule_evals(const shcap_capsule *c) { return c->evals; }

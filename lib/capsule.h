@@ -41,6 +41,12 @@ double shcap_capsule_volume(shcap_capsule *c, const double *x_coef);
  * two degrees p-1 and p: a smooth surface keeps it tiny; an instability piles it up. */
 double shcap_capsule_top_energy(int p, const double *x_coef);
 
+/* The terms of the right-hand side this capsule evaluates, space-separated, in the order
+ * of the boundary integral: "single-layer", "blake-image" with a wall, then the membrane
+ * law ("neo-hookean", "skalak"). What a scene does not switch on is not named (nor
+ * allocated, nor evaluated). */
+const char *shcap_capsule_terms(const shcap_capsule *c);
+
 int shcap_capsule_degree(const shcap_capsule *c);
 int shcap_capsule_fine_degree(const shcap_capsule *c);
 const struct shcap_scene *shcap_capsule_scene(const shcap_capsule *c);

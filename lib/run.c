@@ -146,6 +146,7 @@ static int write_record(shcap_h5 *f, const struct shcap_run_report *r, const cha
 	    (st = shcap_h5_set_double(f, g, "t_reached", r->t, "1/gamma_max")) ||
 	    (st = shcap_h5_set_int(f, g, "threads", r->threads, NULL)) ||
 	    (st = shcap_h5_set_string(f, g, "quad_degrees", quad_text(r, used, sizeof used))) ||
+	    (st = shcap_h5_set_string(f, g, "terms", r->terms)) ||
 	    (st = shcap_h5_set_string(f, g, "status", status)))
 		return st;
 	return shcap_h5_flush(f);
@@ -229,9 +230,11 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 	}
 done:
 	report->stats = stp ? *shcap_stepper_stats(stp) : report->stats;
-	if (cap)
+	if (cap) {
 		report->quad_levels = shcap_capsule_quad_levels(cap, report->quad_degree,
 		                                                report->quad_evals);
+		snprintf(report->terms, sizeof report->terms, "%s", shcap_capsule_terms(cap));
+	}
 	report->wall_seconds = now() - t0;
 	report->t = t_stored;
 	report->outputs = n;

@@ -33,6 +33,7 @@ struct shcap_run_report {
 	int quad_levels;     /* quadrature degrees of the capsule, and the evaluations */
 	int quad_degree[4];  /* of this invocation that used each */
 	long quad_evals[4];
+	char terms[96];      /* the terms evaluated (shcap_capsule_terms) */
 };
 
 /* Run the scene from the mesh's initial state (or, with resume, from the last state

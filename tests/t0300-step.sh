@@ -208,6 +208,18 @@ if [ "$(wc -l < err.txt)" -eq 1 ] &&
    grep -q '^shcap-step: v.h5: t = 0.2 reached in [0-9]* steps ([0-9]* rejected), [0-9]* evaluations' err.txt
 then ok "not a terminal: one summary line on stderr, no progress"
 else nok "not a terminal: one summary line on stderr, no progress" "$(cat err.txt)"; fi
+# the terms evaluated: in the summary line and in /run@terms, only what the scene uses
+if grep -q 'evaluations, [0-9.]* s; terms: single-layer blake-image neo-hookean$' err.txt &&
+   [ "$(attr v.h5 /run/terms)" = "single-layer blake-image neo-hookean" ]; then
+	ok "the paper's scene: terms 'single-layer blake-image neo-hookean' (summary, /run@terms)"
+else nok "the paper's scene: terms single-layer blake-image neo-hookean" "$(cat err.txt)" \
+	"/run@terms '$(attr v.h5 /run/terms)'"; fi
+"$step" --threads 1 --ca 0.2 --t-end 0.1 --no-wall --law skalak -o nw.h5 m.h5 2>err.txt
+if grep -q '; terms: single-layer skalak$' err.txt &&
+   [ "$(attr nw.h5 /run/terms)" = "single-layer skalak" ]; then
+	ok "--no-wall --law skalak: terms 'single-layer skalak', no image term"
+else nok "--no-wall --law skalak: terms 'single-layer skalak'" "$(cat err.txt)" \
+	"/run@terms '$(attr nw.h5 /run/terms)'"; fi
 "$step" -q --threads 1 --ca 0.2 --t-end 0.2 -o v.h5 m.h5 2>err.txt
 if [ ! -s err.txt ]; then ok "-q: nothing on stderr"; else nok "-q: nothing on stderr" "$(cat err.txt)"; fi
 if command -v script >/dev/null 2>&1 &&
