@@ -59,6 +59,7 @@
 #include "pou.h"
 #include "sht.h"
 #include "status.h"
+#include "threads-internal.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -170,36 +171,6 @@ static double mask_c(double t)
 	return t <= 0 ? 0 : t >= 1 ? 1 : -expm1(mask_arg(t));
 }
 
-/* Gauss-Legendre nodes z (decreasing) and weights w of order n on [−1, 1]. */
-static void gauss_legendre(int n, double *z, double *w)
-{
-	for (int i = 0; i < n; i++) {
-		double x = cos(M_PI * (i + 0.75) / (n + 0.5)), p0 = 1, p1 = x, dp = 1;
-		for (int it = 0; it < 100; it++) {
-			double dx;
-			p0 = 1, p1 = x;
-			for (int k = 2; k <= n; k++) {
-				double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-				p0 = p1, p1 = p2;
-			}
-			/* p1 = P_n(x), p0 = P_{n-1}(x) */
-			dp = n * (x * p1 - p0) / (x * x - 1);
-			dx = p1 / dp;
-			x -= dx;
-			if (fabs(dx) < 1e-15)
-				break;
-		}
-		p0 = 1, p1 = x;
-		for (int k = 2; k <= n; k++) {
-			double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-			p0 = p1, p1 = p2;
-		}
-		dp = n * (x * p1 - p0) / (x * x - 1);
-		z[i] = x;
-		w[i] = 2 / ((1 - x * x) * dp * dp);
-	}
-}
-
 /* Unit vector of the label (θ, φ). */
 static void label(double ct, double st, double phi, double y[3])
 {
@@ -264,7 +235,7 @@ static int build_near(shcap_pou *s)
 	if (!pmm)
 		return shcap_error(SHCAP_ENOMEM, "no memory for the PoU tables");
 
-	gauss_legendre(s->nr, z, wgl);
+	shcap_sht_gauss_legendre(s->nr, z, wgl, NULL);
 	for (int pt = 0; pt < Mpad; pt++) {
 		int a = pt < s->M ? pt / s->nb : 0, b = pt % s->nb;
 		double r = s->rho * (1 + z[a]) / 2;
@@ -358,7 +329,7 @@ static int alloc_scratch(shcap_pou *s)
 shcap_pou *shcap_pou_alloc(int p, int q, int nr, int nth, double patch_radius)
 {
 	shcap_pou *s;
-	int fail = 0, nthr = 1;
+	int fail = 0;
 
 	if (p < 1 || q < p || q > SHCAP_SHT_PMAX) {
 		shcap_error(SHCAP_EINVAL, "PoU degrees p = %d, q = %d: need 1 <= p <= q <= %d", p,
@@ -380,14 +351,7 @@ shcap_pou *shcap_pou_alloc(int p, int q, int nr, int nth, double patch_radius)
 		shcap_error(SHCAP_ENOMEM, "no memory for PoU tables");
 		return NULL;
 	}
-#ifdef _OPENMP
-	nthr = omp_get_max_threads();
-	if (omp_get_num_procs() > nthr)
-		nthr = omp_get_num_procs();
-	if (nthr > 256)
-		nthr = 256;
-#endif
-	s->nthr = nthr;
+	s->nthr = shcap_threads_scratch();
 	s->p = p, s->q = q, s->nr = nr, s->nth = nth, s->rho = patch_radius;
 	s->nt = 2 * p + 2, s->P = p + 1;
 	s->npair = p / 2 + 1;
@@ -435,14 +399,6 @@ shcap_pou *shcap_pou_alloc(int p, int q, int nr, int nth, double patch_radius)
 	}
 	return s;
 }
-
-#ifdef _OPENMP
-static int team_size(const shcap_pou *s)
-{
-	int n = omp_get_max_threads();
-	return n < s->nthr ? n : s->nthr;
-}
-#endif
 
 /* u = Σ_i W_i G0(x0 − X_i) · F_i over n nodes (a multiple of NI; X, F: 3 x ld),
  * G0·F = F/r + r (r·F)/r³, in NI fixed lanes. W may be NULL (all 1). */
@@ -680,7 +636,7 @@ int shcap_pou_velocity(shcap_pou *s, const double *x_coef, const double *fdS, do
 	}
 	pack_coefficients(s, x_coef);
 
-#pragma omp parallel num_threads(team_size(s))
+#pragma omp parallel num_threads(shcap_threads_team(s->nthr))
 	{
 		int tid = 0;
 #ifdef _OPENMP

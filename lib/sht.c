@@ -25,32 +25,29 @@ struct shcap_sht {
 /* Index of (n, m >= 0) in a Legendre table row (GSL's triangular order). */
 static inline size_t lidx(int n, int m) { return (size_t)n * (n + 1) / 2 + m; }
 
-/* Gauss-Legendre nodes by Newton's method on the three-term recurrence, in long double:
- * GSL's glfixed weights are only ~1e-11 accurate for sizes it has no stored table for,
- * which would put a floor under the transforms at high degree. Nodes come out in
- * decreasing cos t, i.e. increasing t. */
-static int gauss_nodes(shcap_sht *sht)
+/* By Newton's method on the three-term recurrence, in long double: GSL's glfixed weights
+ * are only ~1e-11 accurate for sizes it has no stored table for, which would put a floor
+ * under the transforms at high degree (and under the PoU patch, pou.c). */
+void shcap_sht_gauss_legendre(int n, double *x, double *w, double *s)
 {
-	int n = sht->nlat;
-
 	for (int j = 0; j < n; j++) {
-		long double x = cosl(M_PI * (j + 0.75L) / (n + 0.5L)), dp = 1, dx;
+		long double z = cosl(M_PI * (j + 0.75L) / (n + 0.5L)), dp = 1, dz;
 		int it = 0;
 		do {
-			long double p0 = 1, p1 = x;
+			long double p0 = 1, p1 = z;
 			for (int k = 2; k <= n; k++) {
-				long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+				long double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
 				p0 = p1, p1 = p2;
 			}
-			dp = n * (x * p1 - p0) / (x * x - 1);
-			dx = p1 / dp;
-			x -= dx;
-		} while (fabsl(dx) > 1e-19L && ++it < 100);
-		sht->x[j] = (double)x;
-		sht->w[j] = (double)(2 / ((1 - x * x) * dp * dp));
-		sht->s[j] = (double)sqrtl((1 - x) * (1 + x));
+			dp = n * (z * p1 - p0) / (z * z - 1);
+			dz = p1 / dp;
+			z -= dz;
+		} while (fabsl(dz) > 1e-19L && ++it < 100);
+		x[j] = (double)z;
+		w[j] = (double)(2 / ((1 - z * z) * dp * dp));
+		if (s)
+			s[j] = (double)sqrtl((1 - z) * (1 + z));
 	}
-	return 0;
 }
 
 static int legendre_tables(shcap_sht *sht)
@@ -128,7 +125,8 @@ shcap_sht *shcap_sht_alloc(int p)
 	sht->w = sht->s + sht->nlat;
 	sht->dP = sht->P + tab;
 	sht->spec2 = sht->spec + sht->nlon / 2 + 1;
-	if (gauss_nodes(sht) || legendre_tables(sht) || make_plans(sht)) {
+	shcap_sht_gauss_legendre(sht->nlat, sht->x, sht->w, sht->s);
+	if (legendre_tables(sht) || make_plans(sht)) {
 		shcap_sht_free(sht);
 		return NULL;
 	}

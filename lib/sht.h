@@ -41,6 +41,11 @@ double shcap_sht_phi(const shcap_sht *sht, int k);        /* 2 pi k / nlon */
 /* Quadrature weight of node (j, k) for integrals over the unit sphere (sum 4 pi). */
 double shcap_sht_area_weight(const shcap_sht *sht, int j);
 
+/* The n-point Gauss-Legendre rule on [-1, 1] (n >= 1), the latitudes of the degree n-1
+ * grid: nodes x (n, decreasing), weights w (n, sum 2) and, when s is not NULL,
+ * s_j = sqrt(1 - x_j^2) (n), computed before x_j is rounded. Accurate to round-off. */
+void shcap_sht_gauss_legendre(int n, double *x, double *w, double *s);
+
 /* grid (npoints) -> coef ((p+1)^2). Returns 0. */
 int shcap_sht_analyse(shcap_sht *sht, const double *grid, double *coef);
 /* coef ((p+1)^2) -> grid (npoints). Returns 0. */

@@ -59,6 +59,7 @@
 #include "green.h"
 #include "sht.h"
 #include "status.h"
+#include "threads-internal.h"
 #include "stokes.h"
 
 #ifndef M_PI
@@ -289,7 +290,7 @@ static int alloc_scratch(shcap_stokes *s)
 shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 {
 	shcap_stokes *s;
-	int fail = 0, nthr = 1;
+	int fail = 0;
 
 	if (p < 1 || q < p || q > SHCAP_SHT_PMAX) {
 		shcap_error(SHCAP_EINVAL, "Stokes degrees p = %d, q = %d: need 1 <= p <= q <= %d",
@@ -301,14 +302,7 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 		shcap_error(SHCAP_ENOMEM, "no memory for Stokes tables");
 		return NULL;
 	}
-#ifdef _OPENMP
-	nthr = omp_get_max_threads();
-	if (omp_get_num_procs() > nthr)
-		nthr = omp_get_num_procs();
-	if (nthr > 256)
-		nthr = 256;
-#endif
-	s->nthr = nthr;
+	s->nthr = shcap_threads_scratch();
 	s->p = p, s->q = q, s->wall = wall != 0;
 	s->nt = 2 * p + 2, s->P = p + 1, s->L = s->P / 2;
 	s->npair = p / 2 + 1;
@@ -368,15 +362,6 @@ shcap_stokes *shcap_stokes_alloc(int p, int q, int wall)
 	}
 	return s;
 }
-
-#ifdef _OPENMP
-/* Threads for a call: as many as OpenMP would use, at most as many as have scratch. */
-static int team_size(const shcap_stokes *s)
-{
-	int n = omp_get_max_threads();
-	return n < s->nthr ? n : s->nthr;
-}
-#endif
 
 int shcap_stokes_image_degree(const shcap_stokes *s) { return s->wall ? s->img_deg : 0; }
 
@@ -713,7 +698,7 @@ static void image_part(shcap_stokes *s, int deg, const double *fdS)
 		for (size_t i = nn; i < npad; i++) /* padding: node 0, no load */
 			s->ximg[d * ld + i] = X[d * ld], G[d * ld + i] = 0;
 	}
-#pragma omp parallel for schedule(static) num_threads(team_size(s))
+#pragma omp parallel for schedule(static) num_threads(shcap_threads_team(s->nthr))
 	for (size_t t = 0; t < np; t++) {
 		const double x0[3] = { s->x0[t], s->x0[np + t], s->x0[2 * np + t] };
 		double u3[3];
@@ -773,7 +758,7 @@ int shcap_stokes_velocity(shcap_stokes *s, const double *x_coef, const double *f
 		return st;
 	pack_coefficients(s, x_coef);
 
-#pragma omp parallel num_threads(team_size(s))
+#pragma omp parallel num_threads(shcap_threads_team(s->nthr))
 	{
 		int tid = 0;
 #ifdef _OPENMP
