@@ -1,12 +1,19 @@
-/* Measured quantities of a capsule state by spectral quadrature (DESIGN §7); see
- * moments.h for definitions and units. */
+/* Measured quantities of a capsule state by spectral quadrature (DESIGN §7), and of every
+ * state of a file; see moments.h for definitions, units and the layout of /moments. */
 #include <math.h>
+#include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_sf_legendre.h>
 
+#include "membrane.h"
 #include "moments.h"
 #include "sht.h"
 #include "status.h"
@@ -429,4 +436,305 @@ int shcap_moments_eval(shcap_moments_workspace *w, double t, double gamma, doubl
 	if (!isfinite(out->d_hat) || !isfinite(out->d_taylor) || !isfinite(xc[0] + xc[1] + xc[2]))
 		return shcap_error(SHCAP_ENUMERIC, "moments: non-finite shape measures");
 	return 0;
+}
+
+/* ---- a whole file ---- */
+
+const struct shcap_moments_quantity shcap_moments_quantities[] = {
+#define Q(field, units, ncomp, needs, def) \
+	{ #field, units, def, offsetof(struct shcap_moments, field), ncomp, SHCAP_MOMENTS_NEEDS_##needs }
+	Q(t, "1/gamma_max", 1, X, "output time"),
+	Q(gamma, "1", 1, X, "shear rate gamma(t)/gamma_max = cos(Omega t), 1 in steady shear"),
+	Q(volume, "a^3", 1, X, "V = (1/3) int x.n dS"),
+	Q(area, "a^2", 1, X, "A = int dS"),
+	Q(centroid, "a", 3, X, "centre of mass x_c = (1/2V) int |x|^2 n dS"),
+	Q(surface_centroid, "a", 3, X, "int x dS / int dS"),
+	Q(velocity, "a*gamma_max", 3, U, "U = dx_c/dt = (1/V) int (x - x_c)(u.n) dS"),
+	Q(u_lat, "a*gamma_max", 1, U, "lateral (wall-normal) velocity U_y"),
+	Q(u_slip, "a*gamma_max", 1, U, "slip velocity gamma(t) x_c,y - U_x"),
+	Q(stresslet, "Gs*a^2", 9, F,
+	  "S = sym(M) - tr(M)/3 I, M_ij = -int f_i (x_j - x_c,j) dS, f the membrane load"),
+	Q(dN, "1", 1, F,
+	  "(N1 - N2)/(mu phi gamma_max) = (M_xx - 2 M_yy + M_zz)/(Ca V)"),
+	Q(d_hat, "1", 1, X,
+	  "deformation index (L'max - L'min)/(L'max + L'min), L' = |x - x_c| on the surface"),
+	Q(l_max, "a", 1, X, "L'max, largest distance from x_c to the surface"),
+	Q(l_min, "a", 1, X, "L'min, smallest distance from x_c to the surface"),
+	Q(d_taylor, "1", 1, X,
+	  "Taylor parameter (L - B)/(L + B) of the equivalent ellipse of the volume's second "
+	  "moment in the shear plane x-y"),
+	Q(inclination, "rad", 1, X,
+	  "angle of the L axis of the equivalent ellipse to x, towards +y"),
+#undef Q
+};
+const size_t shcap_moments_nquantities =
+	sizeof shcap_moments_quantities / sizeof shcap_moments_quantities[0];
+
+int shcap_moments_available(const struct shcap_moments_source *src,
+                            const struct shcap_moments_quantity *q)
+{
+	return q->needs == SHCAP_MOMENTS_NEEDS_X ||
+	       (q->needs == SHCAP_MOMENTS_NEEDS_U && src->has_u) ||
+	       (q->needs == SHCAP_MOMENTS_NEEDS_F && src->has_scene);
+}
+
+/* /state/NAME must be [nt][3][ncoef] */
+static int check_state_shape(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	int rank, st;
+
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 3 || dims[0] != nt || dims[1] != 3 || dims[2] != ncoef)
+		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
+		                   "%zux3x%zu", path, nt, ncoef);
+	return 0;
+}
+
+/* The scene gives the membrane law (for the load) and Ca, Omega; a bare mesh has none. */
+static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
+{
+	int st;
+
+	src->has_scene = shcap_h5_has(f, "/scene");
+	if (src->has_scene && (st = shcap_scene_read(f, &src->par)))
+		return st;
+	src->has_state = shcap_h5_has(f, "/state");
+	src->nt = 1;
+	if (!src->has_state)
+		return 0;
+	if ((st = shcap_state_count(f, &src->nt)))
+		return st;
+	if (src->nt == 0)
+		return shcap_error(SHCAP_EFORMAT, "/state holds no states");
+	if ((st = check_state_shape(f, "/state/x", src->nt, src->mesh->ncoef)))
+		return st;
+	src->has_u = shcap_h5_has(f, "/state/u");
+	if (src->has_u && (st = check_state_shape(f, "/state/u", src->nt, src->mesh->ncoef)))
+		return st;
+	return 0;
+}
+
+int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src)
+{
+	int st;
+
+	memset(src, 0, sizeof *src);
+	if ((st = shcap_mesh_read(f, &src->mesh)))
+		return st;
+	if ((st = source_scan(f, src)))
+		shcap_moments_source_free(src);
+	return st;
+}
+
+void shcap_moments_source_free(struct shcap_moments_source *src)
+{
+	if (!src)
+		return;
+	shcap_mesh_free(src->mesh);
+	src->mesh = NULL;
+}
+
+/* Per-thread handles; the load needs the membrane law, hence /scene. */
+struct worker {
+	shcap_membrane *membrane;
+	shcap_moments_workspace *moments;
+	double *f;
+};
+
+static void workers_free(struct worker *w, int nw)
+{
+	for (int i = 0; w && i < nw; i++) {
+		shcap_moments_free(w[i].moments);
+		shcap_membrane_free(w[i].membrane);
+		free(w[i].f);
+	}
+	free(w);
+}
+
+static int workers_alloc(const struct shcap_moments_source *src, int nw, struct worker **out)
+{
+	const shcap_mesh *m = src->mesh;
+	const struct shcap_scene *sc = &src->par.scene;
+	struct worker *w = calloc(nw, sizeof *w);
+	int st = 0;
+
+	if (!w)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %d threads", nw);
+	for (int i = 0; i < nw && !st; i++) {
+		if (!(w[i].moments = shcap_moments_alloc(m->p, m->q))) {
+			st = SHCAP_ENOMEM;
+			break;
+		}
+		if (!src->has_scene)
+			continue;
+		/* NULL for a law the membrane refuses (a Skalak C <= -1/2 read from /scene) */
+		w[i].membrane = shcap_membrane_alloc(m->p, m->q, m->ref, sc->law, sc->skalak_c);
+		if (!w[i].membrane) {
+			char why[256]; /* shcap_error() overwrites shcap_errmsg() */
+			snprintf(why, sizeof why, "%s", shcap_errmsg());
+			st = shcap_error(SHCAP_EINVAL, "/scene: cannot set up the membrane law: %s", why);
+		} else if (!(w[i].f = malloc(3 * shcap_membrane_npoints(w[i].membrane) *
+		                           sizeof(double))))
+			st = shcap_error(SHCAP_ENOMEM, "no memory for the membrane load");
+	}
+	if (st)
+		workers_free(w, nw);
+	else
+		*out = w;
+	return st;
+}
+
+#define CHUNK 64 /* states read at a time, then measured in parallel */
+
+/* States i0 .. i0+n-1 into t, x, u (u only with /state/u); the mesh's initial state
+ * for a bare mesh. */
+static int read_chunk(shcap_h5 *f, const struct shcap_moments_source *src, size_t i0,
+                      size_t n, double *t, double *x, double *u)
+{
+	const size_t ncoef = src->mesh->ncoef, nc = 3 * ncoef;
+	int st;
+
+	if (!src->has_state) {
+		t[0] = 0;
+		memcpy(x, src->mesh->x0, nc * sizeof *x);
+		return 0;
+	}
+	for (size_t k = 0; k < n; k++)
+		if ((st = shcap_state_read(f, ncoef, i0 + k, t + k, x + k * nc,
+		                           src->has_u ? u + k * nc : NULL, NULL)))
+			return st;
+	return 0;
+}
+
+/* One state with the thread's handles. */
+static int measure_one(struct worker *me, const struct shcap_moments_source *src, double t,
+                       const double *x, const double *u, struct shcap_moments *res)
+{
+	const struct shcap_scene *sc = &src->par.scene;
+	double gamma = src->has_scene ? shcap_scene_shear(sc, t) : 1.0;
+	int st = 0;
+
+	if (src->has_scene)
+		st = shcap_membrane_load(me->membrane, x, me->f, NULL);
+	if (!st)
+		st = shcap_moments_eval(me->moments, t, gamma, src->has_scene ? sc->ca : 0, x,
+		                        src->has_u ? u : NULL, src->has_scene ? me->f : NULL, res);
+	return st;
+}
+
+/* Measure the n states of a chunk in parallel; the first failure (its message copied
+ * from the failing thread, shcap_errmsg() being per thread) stops the others. */
+static int measure_chunk(struct worker *w, const struct shcap_moments_source *src,
+                         size_t i0, size_t n, const double *t, const double *x,
+                         const double *u, struct shcap_moments *res)
+{
+	const size_t nc = 3 * src->mesh->ncoef;
+	char msg[512] = "";
+	int failed = 0;
+
+#pragma omp parallel for schedule(dynamic)
+	for (size_t k = 0; k < n; k++) {
+		int tid = 0, st, stop;
+#ifdef _OPENMP
+		tid = omp_get_thread_num();
+#endif
+#pragma omp atomic read
+		stop = failed;
+		if (stop)
+			continue;
+		st = measure_one(&w[tid], src, t[k], x + k * nc, u + k * nc, &res[i0 + k]);
+		if (st)
+#pragma omp critical(shcap_moments_error)
+			if (!failed) {
+#pragma omp atomic write
+				failed = st;
+				snprintf(msg, sizeof msg, "state %zu (t = %g): %s", i0 + k, t[k],
+				         shcap_errmsg());
+			}
+	}
+	return failed ? shcap_error(failed, "%s", msg) : 0;
+}
+
+int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
+                          struct shcap_moments *res)
+{
+	const size_t nc = 3 * src->mesh->ncoef;
+	int nw = 1, st;
+	struct worker *w = NULL;
+	double *t = malloc(CHUNK * sizeof *t), *x = malloc(2 * CHUNK * nc * sizeof *x);
+	double *u = x ? x + CHUNK * nc : NULL;
+
+#ifdef _OPENMP
+	nw = omp_get_max_threads();  /* the team of the parallel loop below */
+#endif
+	if (!t || !x)
+		st = shcap_error(SHCAP_ENOMEM, "no memory for %d states", CHUNK);
+	else
+		st = workers_alloc(src, nw, &w);
+	for (size_t i0 = 0; i0 < src->nt && !st; i0 += CHUNK) {
+		size_t n = src->nt - i0 < CHUNK ? src->nt - i0 : CHUNK;
+		if (!(st = read_chunk(f, src, i0, n, t, x, u)))
+			st = measure_chunk(w, src, i0, n, t, x, u, res);
+	}
+	workers_free(w, nw);
+	free(t), free(x);
+	return st;
+}
+
+/* /moments/NAME for each available quantity, gathered from res into buf (9 nt). */
+static int write_quantities(const struct shcap_moments_source *src,
+                            const struct shcap_moments *res, double *buf, shcap_h5 *out)
+{
+	int st = 0;
+
+	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
+		size_t dims[3] = { src->nt, 3, 3 };
+		char path[128];
+		if (!shcap_moments_available(src, q))
+			continue;
+		for (size_t i = 0; i < src->nt; i++)
+			memcpy(buf + i * q->ncomp, (const char *)&res[i] + q->offset,
+			       q->ncomp * sizeof(double));
+		snprintf(path, sizeof path, "/moments/%s", q->name);
+		st = shcap_h5_write_doubles(out, path, q->ncomp == 1 ? 1 : q->ncomp == 3 ? 2 : 3,
+		                            dims, buf, q->units);
+		if (!st)
+			st = shcap_h5_set_string(out, path, "definition", q->definition);
+	}
+	return st;
+}
+
+int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
+                        const struct shcap_moments *res, int keep_state, shcap_h5 *out)
+{
+	const char *M = "/moments";
+	double *buf = malloc(9 * src->nt * sizeof *buf);
+	int st = 0;
+
+	if (!buf)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu states", src->nt);
+	st = shcap_h5_copy(f, "/mesh", out);
+	if (!st && src->has_scene)
+		st = shcap_h5_copy(f, "/scene", out);
+	if (!st && shcap_h5_has(f, "/run"))
+		st = shcap_h5_copy(f, "/run", out);
+	if (!st && keep_state && src->has_state)
+		st = shcap_h5_copy(f, "/state", out);
+	if (!st)
+		st = shcap_h5_mkgroup(out, M);
+	if (!st)
+		st = write_quantities(src, res, buf, out);
+	if (!st)
+		st = shcap_h5_set_int(out, M, "quadrature_degree", src->mesh->q, NULL);
+	if (!st)
+		st = shcap_h5_set_string(out, M, "source", src->has_state ? "state" : "mesh");
+	if (!st && src->has_scene)
+		st = shcap_h5_set_double(out, M, "ca", src->par.scene.ca, "1");
+	if (!st && src->has_scene)
+		st = shcap_h5_set_double(out, M, "omega", src->par.scene.omega, "1");
+	free(buf);
+	return st;
 }

@@ -15,9 +15,20 @@
  * of mass exact to round-off for any surface of degree p. The area, surface centroid and
  * stresslet involve |x_θ × x_φ| and converge spectrally in q.
  *
- * A handle holds the transform of degree q and scratch: one handle per thread. */
+ * A handle holds the transform of degree q and scratch: one handle per thread.
+ *
+ * A whole file (below): shcap_moments_source_read() finds what a run or a mesh file holds,
+ * shcap_moments_measure() measures every stored state (in parallel, OpenMP) into memory,
+ * shcap_moments_write() writes them as the group /moments of shcap(5). shcap-moments(1)
+ * is those three calls apart from option parsing and the table of --tsv. */
 #ifndef SHCAP_MOMENTS_H
 #define SHCAP_MOMENTS_H
+
+#include <stddef.h>
+
+#include "h5io.h"
+#include "mesh.h"
+#include "run.h"
 
 typedef struct shcap_moments_workspace shcap_moments_workspace;
 
@@ -77,5 +88,59 @@ int shcap_moments_fine_degree(const shcap_moments_workspace *w); /* q */
 int shcap_moments_eval(shcap_moments_workspace *w, double t, double gamma, double ca,
                        const double *x_coef, const double *u_coef, const double *f,
                        struct shcap_moments *out);
+
+/* ---- a whole file: /mesh, /scene, /state in; /moments out (shcap(5)) ---- */
+
+/* What a quantity needs besides the position: the stored velocity /state/u, or the
+ * membrane load, which needs the law of /scene. */
+enum shcap_moments_needs { SHCAP_MOMENTS_NEEDS_X, SHCAP_MOMENTS_NEEDS_U, SHCAP_MOMENTS_NEEDS_F };
+
+/* One dataset /moments/NAME: ncomp doubles (1, 3 or 9, row-major 3 x 3) at byte offset
+ * of struct shcap_moments, its units attribute (shcap(5)) and definition attribute. */
+struct shcap_moments_quantity {
+	const char *name, *units, *definition;
+	size_t offset;
+	int ncomp;
+	int needs;  /* enum shcap_moments_needs */
+};
+
+/* The datasets of /moments, in the order of the columns of shcap-moments --tsv. */
+extern const struct shcap_moments_quantity shcap_moments_quantities[];
+extern const size_t shcap_moments_nquantities;
+
+/* What a file offers to measure: a run of shcap-step, or a bare mesh of shcap-mesh (its
+ * initial state, measured once at t = 0, with no velocity and no load). */
+struct shcap_moments_source {
+	shcap_mesh *mesh;            /* /mesh, owned */
+	int has_scene;               /* /scene present (par holds it): the load is computed */
+	int has_state;               /* /state present; else the mesh's initial state */
+	int has_u;                   /* /state/u present */
+	struct shcap_run_params par; /* /scene, when has_scene */
+	size_t nt;                   /* states to measure, >= 1 */
+};
+
+/* Read /mesh and /scene of f and check that /state/x and /state/u (when present) are
+ * [nt][3][ncoef]. Returns 0, or a status with src holding nothing to free. */
+int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src);
+/* Free what _source_read allocated (NULL-safe, idempotent). */
+void shcap_moments_source_free(struct shcap_moments_source *src);
+/* 1 when quantity q can be computed from src, else 0 (its values are NaN). */
+int shcap_moments_available(const struct shcap_moments_source *src,
+                            const struct shcap_moments_quantity *q);
+
+/* Moments of every state of src, read from f, into res (src->nt entries), the load from
+ * the membrane law of /scene: the states are read a chunk at a time and measured on
+ * OpenMP threads, one workspace each, with the same result for any thread count.
+ * Returns 0; SHCAP_EINVAL when the membrane law cannot be set up (a Skalak C out of
+ * range); a state's status with shcap_errmsg() naming the state; or an I/O status. */
+int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
+                          struct shcap_moments *res);
+
+/* Write into out the groups /mesh, /scene and /run of f as read, /state too when
+ * keep_state, and /moments: one dataset per available quantity ([nt], [nt][3] or
+ * [nt][3][3]) and the attributes quadrature_degree, source ("state" or "mesh") and,
+ * with a scene, ca and omega. The caller stamps the history and commits out. */
+int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
+                        const struct shcap_moments *res, int keep_state, shcap_h5 *out);
 
 #endif

@@ -104,6 +104,17 @@ head -c 3000 m6.h5 >trunc.h5
 exits_with 1 "shcap-moments: trunc.h5:" shcap-moments -o x.h5 trunc.h5
 report $? "truncated file: exit 1"
 
+# --- a /scene whose membrane law cannot be set up (issue 10: law skalak, skalak_c = -1
+# crashed shcap-moments with exit 139): exit 1 naming the input, no output ---
+shcap-mesh -q -p 4 | shcap-step -q --ca 0.1 --law skalak --skalak-c 1 --t-end 0.2 -o sk.h5 &&
+	"$TESTBIN/craft" attr sk.h5 skneg.h5 /scene skalak_c -1 2>log
+report $? "a Skalak run crafted with /scene@skalak_c = -1"
+exits_with 1 "^shcap-moments: skneg.h5: .*[Ss]kalak" shcap-moments -o x.h5 skneg.h5 &&
+	! [ -e x.h5 ] && ! [ -e x.h5.partial ]
+report $? "skalak_c = -1: exit 1, the message names the input and the Skalak C, no output"
+exits_with 1 "^shcap-moments: skneg.h5: .*[Ss]kalak" shcap-moments --tsv skneg.h5
+report $? "skalak_c = -1 with --tsv: exit 1, nothing on standard output"
+
 # --- usage ---
 exits_with 2 "standard output" shcap-moments --tsv -o - m6.h5
 report $? "--tsv with -o -: usage error (exit 2)"

@@ -5,8 +5,14 @@
  * elliptic-integral formula; D̂ checks the refined extremum of |x − x_c| off the grid and
  * at a pole. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_sf_ellint.h>
@@ -394,61 +400,272 @@ static void check_errors(void)
 	}
 }
 
-/* Helper for tests/t0400-moments.sh, not a test: "t-moments --write-run MESH OUT" writes
- * OUT, a run of the mesh's initial shape translating rigidly at U0 = (0.1, 0.02, -0.03)
- * (x = x0 + U0 t, u = U0 at t = 0, 0.5, ..., 2) in steady shear, Ca 0.15, with /mesh
- * copied, as shcap-step would lay it out (shcap(5)). */
-static int write_run(const char *meshfile, const char *out)
+/* A run of mesh m written as shcap-step lays it out (shcap(5)), in scene par: nt states
+ * at t = k dt_out, k = 0 .. nt-1, translating at U0 = (0.1, 0.02, -0.03) (x = x0 + U0 t,
+ * u = U0) and, when stretch != 0, stretched along x by the factor 1 + stretch sin t (the
+ * x coefficients of degree n >= 1 scaled), so that the load changes from state to state;
+ * no /state/u unless with_u. */
+static int write_states(const shcap_mesh *m, const struct shcap_run_params *par, size_t nt,
+                        double stretch, int with_u, const char *out)
 {
 	const double U0[3] = { 0.1, 0.02, -0.03 }, y00 = sqrt(4 * M_PI); /* Y_00 = 1/√(4π) */
-	shcap_h5 *in = NULL, *f = NULL;
-	shcap_mesh *m = NULL;
-	double *x = NULL, *u;
-	size_t nc, row[2];
+	const size_t nc = m->ncoef, row[2] = { 3, nc };
+	double *x = calloc(6 * nc, sizeof *x), *u = x + 3 * nc;
+	shcap_h5 *f = NULL;
 	int st;
 
-	if ((st = shcap_h5_open(meshfile, &in)) || (st = shcap_mesh_read(in, &m)) ||
-	    (st = shcap_h5_create(out, &f)) || (st = shcap_h5_copy(in, "/mesh", f)))
-		goto done;
-	nc = m->ncoef;
-	row[0] = 3, row[1] = nc;
-	x = calloc(6 * nc, sizeof *x);
-	u = x + 3 * nc;
-	if (!x) {
-		st = SHCAP_ENOMEM;
-		goto done;
-	}
-	struct shcap_run_params par = {
-		.scene = { .ca = 0.15, .omega = 0, .wall = 1, .law = SHCAP_LAW_NEOHOOKEAN },
-		.height = m->height, .t_end = 2, .dt_out = 0.5, .tol = 1e-5,
-		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 } };
-	if ((st = shcap_scene_write(f, &par)) ||
+	if (!x)
+		return shcap_error(SHCAP_ENOMEM, "no memory");
+	if ((st = shcap_h5_create(out, &f)) || (st = shcap_mesh_write(m, f)) ||
+	    (st = shcap_scene_write(f, par)) ||
 	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
 	    (st = shcap_h5_series_create(f, "/state/x", 2, row, "a")) ||
-	    (st = shcap_h5_series_create(f, "/state/u", 2, row, "a*gamma_max")))
+	    (with_u && (st = shcap_h5_series_create(f, "/state/u", 2, row, "a*gamma_max"))))
 		goto done;
 	for (int c = 0; c < 3; c++)
 		u[c * nc] = U0[c] * y00;
-	for (int k = 0; k <= 4 && !st; k++) {
-		double t = 0.5 * k;
+	for (size_t k = 0; k < nt && !st; k++) {
+		double t = par->dt_out * k;
 		memcpy(x, m->x0, 3 * nc * sizeof *x);
+		for (size_t i = 1; i < nc; i++)
+			x[i] *= 1 + stretch * sin(t);
 		for (int c = 0; c < 3; c++)
 			x[c * nc] += U0[c] * t * y00;
 		if (!(st = shcap_h5_series_append(f, "/state/t", &t, 1)) &&
-		    !(st = shcap_h5_series_append(f, "/state/x", x, 3 * nc)))
+		    !(st = shcap_h5_series_append(f, "/state/x", x, 3 * nc)) && with_u)
 			st = shcap_h5_series_append(f, "/state/u", u, 3 * nc);
 	}
 	if (!st && !(st = shcap_h5_set_int(f, "/state", "complete", 1, NULL)))
 		st = shcap_h5_commit(f);
 	f = NULL;
 done:
+	shcap_h5_abort(f);
+	free(x);
+	return st;
+}
+
+static struct shcap_run_params steady_scene(const shcap_mesh *m, int law, double skalak_c)
+{
+	return (struct shcap_run_params){
+		.scene = { .ca = 0.15, .omega = 0, .wall = 1, .law = law, .skalak_c = skalak_c },
+		.height = m->height, .t_end = 2, .dt_out = 0.5, .tol = 1e-5,
+		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 } };
+}
+
+/* Helper for tests/t0400-moments.sh, not a test: "t-moments --write-run MESH OUT" writes
+ * OUT, a run of the mesh's initial shape translating rigidly (write_states, t = 0, 0.5,
+ * ..., 2) in steady shear, Ca 0.15, neo-Hookean. */
+static int write_run(const char *meshfile, const char *out)
+{
+	shcap_h5 *in = NULL;
+	shcap_mesh *m = NULL;
+	int st;
+
+	if (!(st = shcap_h5_open(meshfile, &in)) && !(st = shcap_mesh_read(in, &m))) {
+		struct shcap_run_params par = steady_scene(m, SHCAP_LAW_NEOHOOKEAN, 0);
+		st = write_states(m, &par, 5, 0, 1, out);
+	}
 	if (st)
 		fprintf(stderr, "t-moments: %s\n", shcap_errmsg());
-	shcap_h5_abort(f);
 	shcap_h5_close(in);
 	shcap_mesh_free(m);
-	free(x);
 	return st ? 1 : 0;
+}
+
+/* ---- a whole file through the library (shcap_moments_source_read, _measure, _write) ---- */
+
+/* A scratch file name under $TMPDIR (the file is created empty; the caller removes it). */
+static char *scratch_name(const char *what)
+{
+	const char *dir = getenv("TMPDIR");
+	char *path = malloc(4096);
+	int fd;
+
+	snprintf(path, 4096, "%s/t-moments-%s-XXXXXX", dir && *dir ? dir : "/tmp", what);
+	fd = mkstemp(path);
+	if (fd < 0) {
+		free(path);
+		return NULL;
+	}
+	close(fd);
+	return path;
+}
+
+static shcap_mesh *ellipsoid_mesh(int p)
+{
+	struct shcap_mesh_spec spec;
+	shcap_mesh *m = NULL;
+
+	shcap_mesh_spec_default(&spec);
+	spec.p = p;
+	spec.shape = SHCAP_MESH_ELLIPSOID;
+	spec.axes[0] = 1.2, spec.axes[1] = 1.0, spec.axes[2] = 0.9;
+	return shcap_mesh_build(&spec, &m) ? NULL : m;
+}
+
+/* The moments of state i of f, read and evaluated one by one with one set of handles:
+ * what shcap_moments_measure() must reproduce. */
+static int measure_by_hand(shcap_h5 *f, const struct shcap_moments_source *src,
+                           struct shcap_moments *res)
+{
+	const shcap_mesh *m = src->mesh;
+	const struct shcap_scene *sc = &src->par.scene;
+	shcap_moments_workspace *w = shcap_moments_alloc(m->p, m->q);
+	shcap_membrane *mb = shcap_membrane_alloc(m->p, m->q, m->ref, sc->law, sc->skalak_c);
+	double *x = malloc(6 * m->ncoef * sizeof *x), *u = x + 3 * m->ncoef, t;
+	double *load = malloc(3 * shcap_membrane_npoints(mb) * sizeof *load);
+	int st = 0;
+
+	for (size_t i = 0; i < src->nt && !st; i++)
+		if (!(st = shcap_state_read(f, m->ncoef, i, &t, x, src->has_u ? u : NULL, NULL)) &&
+		    !(st = shcap_membrane_load(mb, x, load, NULL)))
+			st = shcap_moments_eval(w, t, shcap_scene_shear(sc, t), sc->ca, x,
+			                        src->has_u ? u : NULL, load, &res[i]);
+	shcap_moments_free(w);
+	shcap_membrane_free(mb);
+	free(x), free(load);
+	return st;
+}
+
+/* Bitwise equality of n results (NaN included). */
+static int same_moments(const struct shcap_moments *a, const struct shcap_moments *b, size_t n)
+{
+	return !memcmp(a, b, n * sizeof *a);
+}
+
+static void check_whole_run(void)
+{
+	/* 150 states: more than the 64 read at a time, so the chunks are exercised */
+	const size_t nt = 150;
+	shcap_mesh *m = ellipsoid_mesh(6);
+	struct shcap_run_params par = steady_scene(m, SHCAP_LAW_SKALAK, 1.5);
+	char *run = scratch_name("run"), *out = scratch_name("out");
+	struct shcap_moments_source src;
+	struct shcap_moments *res = calloc(3 * nt, sizeof *res), *ref = res + nt, *one = ref + nt;
+	shcap_h5 *f = NULL, *g = NULL;
+	double *back = malloc(9 * nt * sizeof *back);
+	size_t dims[3] = { nt, 3, 3 };
+	char *source = NULL;
+	long qdeg = 0;
+	int st;
+
+	par.dt_out = 0.05;
+	st = write_states(m, &par, nt, 0.1, 1, run);
+	st = st ? st : shcap_h5_open(run, &f);
+	st = st ? st : shcap_moments_source_read(f, &src);
+	ok(!st, "a Skalak run of 150 states: source read (%s)", st ? shcap_errmsg() : "ok");
+	if (st)
+		goto done;
+	ok(src.has_scene && src.has_state && src.has_u && src.nt == nt && src.mesh->p == 6,
+	   "source: scene, state and velocity found, 150 states, degree 6");
+	ok(!shcap_moments_measure(f, &src, res), "shcap_moments_measure of the whole run");
+	ok(!measure_by_hand(f, &src, ref) && same_moments(res, ref, nt),
+	   "whole run equals the states read and measured one by one, bit for bit");
+	ok(res[nt - 1].t == par.dt_out * (nt - 1) && fabs(res[40].dN) > 1e-3 &&
+	   isfinite(res[nt - 1].velocity[0]),
+	   "the last state is measured, the load is not trivial (|dN| %.3g), velocity finite",
+	   res[40].dN);
+#ifdef _OPENMP
+	{
+		int nthr = omp_get_max_threads();
+		omp_set_num_threads(1);
+		st = shcap_moments_measure(f, &src, one);
+		omp_set_num_threads(3);
+		st = st ? st : shcap_moments_measure(f, &src, ref);
+		omp_set_num_threads(nthr);
+		ok(!st && same_moments(res, one, nt) && same_moments(res, ref, nt),
+		   "the same, bit for bit, on 1, 3 and %d threads", nthr);
+	}
+#endif
+
+	/* /moments written and read back */
+	st = shcap_h5_create(out, &g);
+	st = st ? st : shcap_moments_write(f, &src, res, 0, g);
+	st = st ? st : shcap_h5_commit(g);
+	g = NULL;
+	st = st ? st : shcap_h5_open(out, &g);
+	ok(!st, "shcap_moments_write, committed (%s)", st ? shcap_errmsg() : "ok");
+	if (st)
+		goto done;
+	st = shcap_h5_read_doubles(g, "/moments/stresslet", 3, dims, back);
+	for (size_t i = 0; i < nt && !st; i++)
+		st = memcmp(back + 9 * i, res[i].stresslet, sizeof res[i].stresslet) != 0;
+	ok(!st, "/moments/stresslet [150][3][3] holds the measured stresslets");
+	st = shcap_h5_read_doubles(g, "/moments/d_hat", 1, dims, back);
+	for (size_t i = 0; i < nt && !st; i++)
+		st = back[i] != res[i].d_hat;
+	ok(!st, "/moments/d_hat [150] holds the measured D^");
+	ok(shcap_h5_has(g, "/mesh") && shcap_h5_has(g, "/scene") && !shcap_h5_has(g, "/state") &&
+	   shcap_h5_has(g, "/moments/velocity") && shcap_h5_has(g, "/moments/dN"),
+	   "written: /mesh and /scene carried, /state dropped, velocity and dN present");
+	ok(!shcap_h5_get_string(g, "/moments", "source", &source) && !strcmp(source, "state") &&
+	   !shcap_h5_get_int(g, "/moments", "quadrature_degree", &qdeg) && qdeg == src.mesh->q,
+	   "/moments@source = state, @quadrature_degree = q");
+	shcap_h5_close(g);
+	g = NULL;
+
+	/* defence in depth: a law the membrane refuses, whatever the scene reader let through */
+	src.par.scene.skalak_c = -1;
+	st = shcap_moments_measure(f, &src, one);
+	ok(st == SHCAP_EINVAL && strstr(shcap_errmsg(), "Skalak C = -1"),
+	   "Skalak C = -1: EINVAL, no crash (%s)", shcap_errmsg());
+	shcap_moments_source_free(&src);
+	shcap_moments_source_free(&src);
+	ok(src.mesh == NULL, "shcap_moments_source_free twice is safe");
+done:
+	shcap_h5_close(f);
+	shcap_h5_close(g);
+	if (run)
+		remove(run);
+	if (out)
+		remove(out);
+	free(run), free(out), free(res), free(back), free(source);
+	shcap_mesh_free(m);
+}
+
+/* A bare mesh: its initial state once at t = 0; a run without /state/u: no velocity. */
+static void check_mesh_and_no_velocity(void)
+{
+	shcap_mesh *m = ellipsoid_mesh(4);
+	struct shcap_run_params par = steady_scene(m, SHCAP_LAW_NEOHOOKEAN, 0);
+	char *path = scratch_name("mesh");
+	struct shcap_moments_source src;
+	struct shcap_moments res[3];
+	shcap_h5 *f = NULL;
+	int st;
+
+	if (!(st = shcap_h5_create(path, &f)) && !(st = shcap_mesh_write(m, f)))
+		st = shcap_h5_commit(f);
+	else
+		shcap_h5_abort(f);
+	st = st ? st : shcap_h5_open(path, &f);
+	st = st ? st : shcap_moments_source_read(f, &src);
+	st = st ? st : shcap_moments_measure(f, &src, res);
+	ok(!st && src.nt == 1 && !src.has_state && !src.has_scene && res[0].t == 0,
+	   "mesh file: one state at t = 0, no scene (%s)", st ? shcap_errmsg() : "ok");
+	if (!st)
+		ok_rel(res[0].volume, 4 * M_PI * 1.2 * 1.0 * 0.9 / 3, 1e-12,
+		       "mesh file: the volume of its ellipsoid 1.2 x 1 x 0.9");
+	ok(!st && isnan(res[0].dN) && isnan(res[0].velocity[1]) &&
+	   !shcap_moments_available(&src, &shcap_moments_quantities[9]) &&
+	   shcap_moments_available(&src, &shcap_moments_quantities[0]),
+	   "mesh file: no load, no velocity; %s not available, %s available",
+	   shcap_moments_quantities[9].name, shcap_moments_quantities[0].name);
+	shcap_moments_source_free(&src);
+	shcap_h5_close(f);
+	f = NULL;
+
+	st = write_states(m, &par, 3, 0, 0, path);
+	st = st ? st : shcap_h5_open(path, &f);
+	st = st ? st : shcap_moments_source_read(f, &src);
+	st = st ? st : shcap_moments_measure(f, &src, res);
+	ok(!st && src.has_state && !src.has_u && src.nt == 3 && isnan(res[2].velocity[0]) &&
+	   isfinite(res[2].dN), "run without /state/u: 3 states, velocity NaN, dN finite");
+	shcap_moments_source_free(&src);
+	shcap_h5_close(f);
+	remove(path);
+	free(path);
+	shcap_mesh_free(m);
 }
 
 int main(int argc, char **argv)
@@ -463,5 +680,7 @@ int main(int argc, char **argv)
 	check_velocity();
 	check_stresslet();
 	check_errors();
+	check_whole_run();
+	check_mesh_and_no_velocity();
 	return done_testing();
 }
