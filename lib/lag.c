@@ -1,7 +1,8 @@
-/* Peak deformation, phase lag and period averages of a run's moments; definitions,
- * conventions and accuracy in lag.h. */
+/* Peak deformation, phase lag and period averages of a run's moments, and the reading of
+ * /moments and writing of /lag; definitions, conventions and accuracy in lag.h. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_multifit.h>
@@ -340,6 +341,41 @@ static int detect_transient(const struct shcap_lag_series *s, double om, double 
 	return 0;
 }
 
+/* Less than one whole period between the end of the transient ta and the end of the run
+ * tb, which may come before ta. */
+static int too_short(double tb, double ta, double T, int skip)
+{
+	if (tb < ta)
+		return shcap_error(SHCAP_EINVAL,
+		                   "run too short: it ends at t = %g, before the transient of %d "
+		                   "period%s ends (t = %g); need at least one whole period (T = %g) "
+		                   "after the transient",
+		                   tb, skip, skip == 1 ? "" : "s", ta, T);
+	return shcap_error(SHCAP_EINVAL,
+	                   "run too short: it ends at t = %g, %.3g periods after the transient "
+	                   "of %d period%s (t = %g); need at least one whole period (T = %g)",
+	                   tb, (tb - ta) / T, skip, skip == 1 ? "" : "s", ta, T);
+}
+
+/* The peaks in the K whole periods from ta (shcap_lag_peaks), compacted to the n half
+ * periods that have one: times tp, values vp and lags (t_peak − t_k)/T, t_k the start of
+ * the half period; arrays of 2K. */
+static int window_peaks(const struct shcap_lag_series *s, double om, double ta, int K,
+                        double *tp, double *vp, double *lag, int *n)
+{
+	double T = 2 * M_PI / om;
+	int st = shcap_lag_peaks(s, om, ta, 2 * K, tp, vp), k = 0;
+
+	for (int j = 0; !st && j < 2 * K; j++)
+		if (!isnan(vp[j])) {
+			lag[k] = (tp[j] - (ta + j * 0.5 * T)) / T;
+			tp[k] = tp[j];
+			vp[k++] = vp[j];
+		}
+	*n = k;
+	return st;
+}
+
 int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_params *par,
                       struct shcap_lag_result *r)
 {
@@ -385,28 +421,21 @@ int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_p
 		ta = ceil((s->t[0] - eps) / T) * T;
 	K = (int)floor((s->t[s->n - 1] - ta) / T + 1e-9);
 	if (K < 1)
-		return shcap_error(SHCAP_EINVAL,
-		                   "run too short: it ends at t = %g, %.3g periods after the "
-		                   "transient of %d periods (t = %g); need at least one whole "
-		                   "period (T = %g)",
-		                   s->t[s->n - 1], (s->t[s->n - 1] - ta) / T, r->skip_periods, ta, T);
+		return too_short(s->t[s->n - 1], ta, T, r->skip_periods);
 	tb = ta + K * T;
 	r->periods = K;
 	r->t_start = ta;
 	r->t_end = tb;
 
-	tp = malloc(4 * (size_t)K * sizeof *tp);
+	tp = malloc(6 * (size_t)K * sizeof *tp);
 	if (!tp)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %d periods", K);
-	st = shcap_lag_peaks(s, om, ta, 2 * K, tp, tp + 2 * K);
-	for (j = 0; !st && j < 2 * K; j++) {
+	st = window_peaks(s, om, ta, K, tp, tp + 2 * K, tp + 4 * K, &r->n_peaks);
+	for (j = 0; !st && j < r->n_peaks; j++) {
 		double v = tp[2 * K + j];
-		if (isnan(v))
-			continue;
-		r->n_peaks++;
 		sum += v;
-		lag += (tp[j] - (ta + j * 0.5 * T)) / T;
-		r->d_hat_max = r->n_peaks == 1 ? v : fmax(r->d_hat_max, v);
+		lag += tp[4 * K + j];
+		r->d_hat_max = j == 0 ? v : fmax(r->d_hat_max, v);
 	}
 	free(tp);
 	if (st)
@@ -424,4 +453,165 @@ int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_p
 	if (s->dN && (st = periods_mean(s, s->dN, om, ta, K, eps, &r->dN_mean)))
 		return st;
 	return 0;
+}
+
+int shcap_lag_peak_list(const struct shcap_lag_series *s, const struct shcap_lag_params *par,
+                        const struct shcap_lag_result *res, double *t_peak, double *v_peak,
+                        double *lag, int *n)
+{
+	*n = 0;
+	if (res->periods < 1 || !(par->omega > 0))
+		return shcap_error(SHCAP_EINVAL, "peaks: no whole period analysed");
+	return window_peaks(s, par->omega, res->t_start, res->periods, t_peak, v_peak, lag, n);
+}
+
+/* ---- files: /moments in, /lag out (shcap(5)) ---- */
+
+/* The first of the attributes obj@name found, else NaN. */
+static double attr_or_nan(shcap_h5 *f, const char *obj1, const char *obj2, const char *name)
+{
+	const char *objs[2] = { obj1, obj2 };
+	double v;
+
+	for (int i = 0; i < 2; i++)
+		if (objs[i] && shcap_h5_has(f, objs[i]) && shcap_h5_has_attr(f, objs[i], name) &&
+		    !shcap_h5_get_double(f, objs[i], name, &v))
+			return v;
+	return NAN;
+}
+
+/* Dataset path, which must be [n], into v. */
+static int read_1d(shcap_h5 *f, const char *path, size_t n, double *v)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	int rank, st;
+
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 1 || dims[0] != n)
+		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected %zu",
+		                   path, n);
+	return shcap_h5_read_doubles(f, path, 1, dims, v);
+}
+
+/* The heights x_c,y of /moments/centroid [n][3] into h. */
+static int read_height(shcap_h5 *f, size_t n, double *h)
+{
+	size_t want[2] = { n, 3 };
+	double *c = malloc(3 * n * sizeof *c);
+	int st;
+
+	if (!c)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu centroids", n);
+	st = shcap_h5_read_doubles(f, "/moments/centroid", 2, want, c);
+	for (size_t i = 0; i < n && !st; i++)
+		h[i] = c[3 * i + 1];
+	free(c);
+	return st;
+}
+
+static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
+{
+	size_t dims[SHCAP_H5_MAXRANK], n;
+	double *t, *d, *dN, *h;
+	int rank, st;
+
+	if ((st = shcap_h5_shape(f, "/moments/t", &rank, dims)))
+		return st;
+	if (rank != 1 || dims[0] < 2)
+		return shcap_error(SHCAP_EFORMAT, "/moments/t: need a series of 2 or more times");
+	n = dims[0];
+	if (!(in->buf = malloc(4 * n * sizeof *in->buf)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
+	t = in->buf, d = t + n, dN = d + n, h = dN + n;
+	if ((st = read_1d(f, "/moments/t", n, t)) || (st = read_1d(f, "/moments/d_hat", n, d)))
+		return st;
+	if (shcap_h5_has(f, "/moments/dN") && (st = read_1d(f, "/moments/dN", n, dN)))
+		return st;
+	if (shcap_h5_has(f, "/moments/centroid") && (st = read_height(f, n, h)))
+		return st;
+	in->series = (struct shcap_lag_series){
+		n, t, d, shcap_h5_has(f, "/moments/centroid") ? h : NULL,
+		shcap_h5_has(f, "/moments/dN") ? dN : NULL };
+	return 0;
+}
+
+int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
+{
+	int st;
+
+	memset(in, 0, sizeof *in);
+	if (!shcap_h5_has(f, "/moments"))
+		return shcap_error(SHCAP_EFORMAT, "no group /moments (run shcap-moments first)");
+	in->omega = attr_or_nan(f, "/moments", "/scene", "omega");
+	in->ca = attr_or_nan(f, "/moments", "/scene", "ca");
+	in->height = attr_or_nan(f, "/scene", "/mesh", "height");
+	if (isnan(in->omega))
+		return shcap_error(SHCAP_EFORMAT, "no attribute omega in /moments or /scene: not "
+		                   "the moments of a run");
+	if ((st = read_series(f, in)))
+		shcap_lag_input_free(in);
+	return st;
+}
+
+void shcap_lag_input_free(struct shcap_lag_input *in)
+{
+	if (!in)
+		return;
+	free(in->buf);
+	in->buf = NULL;
+	in->series = (struct shcap_lag_series){ 0 };
+}
+
+/* /lag/peak_t, peak_d_hat, peak_lag: the peaks res averaged. */
+static int write_peaks(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
+                       const struct shcap_lag_result *res, shcap_h5 *out)
+{
+	size_t nh = 2 * (size_t)res->periods, k;
+	double *tp = malloc(3 * nh * sizeof *tp), *vp = tp + nh, *lag = vp + nh;
+	int st, n;
+
+	if (!tp)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu peaks", nh);
+	st = shcap_lag_peak_list(&in->series, par, res, tp, vp, lag, &n);
+	k = (size_t)n;
+	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_t", 1, &k, tp, "1/gamma_max");
+	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_d_hat", 1, &k, vp, "1");
+	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_lag", 1, &k, lag, "1");
+	free(tp);
+	return st;
+}
+
+int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
+                    const struct shcap_lag_params *par, const struct shcap_lag_result *r,
+                    shcap_h5 *out)
+{
+	static const char *groups[] = { "/mesh", "/scene", "/run", "/moments" };
+	const char *L = "/lag";
+	int st = 0;
+
+	for (size_t i = 0; i < sizeof groups / sizeof groups[0] && !st; i++)
+		if (shcap_h5_has(f, groups[i]))
+			st = shcap_h5_copy(f, groups[i], out);
+	if (!st) st = shcap_h5_mkgroup(out, L);
+	if (!st) st = shcap_h5_set_double(out, L, "ca", in->ca, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "omega", in->omega, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "height", in->height, "a");
+	if (!st) st = shcap_h5_set_double(out, L, "d_hat_peak", r->d_hat_peak, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "d_hat_max", r->d_hat_max, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "phase_lag", r->phase_lag, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "u_lat_mean", r->u_lat_mean, "a*gamma_max");
+	if (!st) st = shcap_h5_set_double(out, L, "dN_mean", r->dN_mean, "1");
+	if (!st) st = shcap_h5_set_int(out, L, "periods_used", r->periods, NULL);
+	if (!st) st = shcap_h5_set_int(out, L, "skip_periods", r->skip_periods, NULL);
+	if (!st) st = shcap_h5_set_string(out, L, "transient", r->auto_skip ? "auto" : "given");
+	if (!st && r->auto_skip)
+		st = shcap_h5_set_double(out, L, "tolerance", par->tol, "1");
+	if (!st) st = shcap_h5_set_int(out, L, "n_peaks", r->n_peaks, NULL);
+	if (!st) st = shcap_h5_set_double(out, L, "period", r->period, "1/gamma_max");
+	if (!st) st = shcap_h5_set_double(out, L, "t_start", r->t_start, "1/gamma_max");
+	if (!st) st = shcap_h5_set_double(out, L, "t_end", r->t_end, "1/gamma_max");
+	if (!st && r->periods > 0)
+		st = write_peaks(in, par, r, out);
+	return st;
 }

@@ -35,11 +35,17 @@
  * accurate), and for any sampling it is exact for a drift plus harmonics up to K.
  *
  * Steady shear (Ω = 0): the window is the final half of the run (from the first sample at
- * or after its midpoint to the end), d_hat_peak is the final D̂, the phase lag is NaN. */
+ * or after its midpoint to the end), d_hat_peak is the final D̂, the phase lag is NaN.
+ *
+ * Files: shcap_lag_read() reads the /moments of a run, shcap_lag_analyse() analyses its
+ * series, shcap_lag_write() writes /lag; shcap-lag(1) is those calls apart from option
+ * parsing and printing. */
 #ifndef SHCAP_LAG_H
 #define SHCAP_LAG_H
 
 #include <stddef.h>
+
+#include "h5io.h"
 
 #define SHCAP_LAG_TOL 1e-2  /* default relative tolerance of the transient detection */
 
@@ -86,5 +92,39 @@ int shcap_lag_analyse(const struct shcap_lag_series *s, const struct shcap_lag_p
  * SHCAP_ENOMEM. */
 int shcap_lag_peaks(const struct shcap_lag_series *s, double omega, double t_from,
                     int nhalf, double *t_peak, double *v_peak);
+
+/* The peaks that shcap_lag_analyse() averaged into res (res->periods >= 1, oscillating
+ * shear): in time order, the n half periods of the window that have one, with time
+ * t_peak, value v_peak and lag (t_peak − t_k)/T; arrays of 2 res->periods. Returns 0 or
+ * SHCAP_EINVAL/SHCAP_ENOMEM. */
+int shcap_lag_peak_list(const struct shcap_lag_series *s, const struct shcap_lag_params *par,
+                        const struct shcap_lag_result *res, double *t_peak, double *v_peak,
+                        double *lag, int *n);
+
+/* ---- files (shcap(5)): the /moments of shcap-moments in, the group /lag out ---- */
+
+struct shcap_lag_input {
+	struct shcap_lag_series series; /* /moments/t, d_hat, dN and the y of centroid */
+	double ca, omega;   /* /moments@ca, @omega, else those of /scene; ca NaN if neither */
+	double height;      /* /scene@height, else /mesh@height, else NaN */
+	double *buf;        /* owns the arrays of series */
+};
+
+/* Read the /moments of f: t and d_hat required ([n], n >= 2), dN and centroid ([n][3])
+ * optional (series.dN, series.height NULL without them), omega required. Returns 0 or a
+ * status (SHCAP_EFORMAT without /moments or omega, or for a wrong shape), in holding
+ * nothing to free. */
+int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in);
+/* Free what shcap_lag_read() allocated (NULL-safe, idempotent). */
+void shcap_lag_input_free(struct shcap_lag_input *in);
+
+/* Write into out the groups /mesh, /scene, /run and /moments of f that exist, and /lag:
+ * attributes ca, omega, height, the results of res, the transient used (and the
+ * tolerance par->tol of an automatic one), and for oscillating shear the peaks averaged
+ * (datasets peak_t, peak_d_hat, peak_lag, shcap-lag(1)). The caller stamps the history and
+ * commits out. */
+int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
+                    const struct shcap_lag_params *par, const struct shcap_lag_result *res,
+                    shcap_h5 *out);
 
 #endif

@@ -59,6 +59,9 @@ if [ -x "$TESTBIN/t-lag" ] && "$TESTBIN/t-lag" --write-moments osc.h5 1.66666666
 	exits_with 1 "too short" shcap-lag -o x.h5 --skip-periods 6 osc.h5 && ! [ -e x.h5 ] &&
 		! [ -e x.h5.partial ]
 	report $? "run too short with -o: no output file left"
+	exits_with 1 "too short: it ends at t = [0-9.]*, before the transient of 10 periods ends" \
+		shcap-lag --skip-periods 10 osc.h5 && ! grep -q -- "-[0-9]" log
+	report $? "a run that ends before the transient does: 'too short', said so, no negative count of periods"
 else
 	report 1 "synthetic moments: helper $TESTBIN/t-lag"
 fi

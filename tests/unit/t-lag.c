@@ -6,8 +6,10 @@
  * drift exactly; the mean ΔN over whole periods is exact; secondary maxima are ignored;
  * transients, steady shear and bad input. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_math.h>
 
@@ -167,6 +169,11 @@ static void check_errors(void)
 	ok(run(n, g.om, 0, 1, &r) == SHCAP_EINVAL && strstr(shcap_errmsg(), "too short"),
 	   "1.5 periods, skip 1: 'run too short' error");
 	ok(run(n, g.om, 0, 0, &r) == 0 && r.periods == 1, "1.5 periods, skip 0: one period used");
+	ok(run(n, g.om, 0, 3, &r) == SHCAP_EINVAL && strstr(shcap_errmsg(), "too short") &&
+	   strstr(shcap_errmsg(), "before the transient of 3 periods ends") &&
+	   !strstr(shcap_errmsg(), "-"),
+	   "1.5 periods, skip 3: the run ends before the transient does, said without a "
+	   "negative count of periods");
 	n = sample(&g, 0, T / 5, 6 * T);
 	ok(run(n, g.om, 0, 1, &r) == SHCAP_EINVAL && strstr(shcap_errmsg(), "samples per period"),
 	   "5 samples per period: refused as too sparse");
@@ -229,6 +236,98 @@ static int write_moments(const char *out, double om)
 	return st ? 1 : 0;
 }
 
+/* A scratch file name under $TMPDIR (created empty; the caller removes it). */
+static char *scratch_name(const char *what)
+{
+	const char *dir = getenv("TMPDIR");
+	char *path = malloc(4096);
+	int fd;
+
+	snprintf(path, 4096, "%s/t-lag-%s-XXXXXX", dir && *dir ? dir : "/tmp", what);
+	if ((fd = mkstemp(path)) < 0) {
+		free(path);
+		return NULL;
+	}
+	close(fd);
+	return path;
+}
+
+/* The file functions: /moments of write_moments() read, analysed, the peaks listed and
+ * /lag written and read back, as shcap-lag does. */
+static void check_files(void)
+{
+	char *in = scratch_name("in"), *out = scratch_name("out");
+	struct shcap_lag_params par = { 0, 0, 1, SHCAP_LAG_TOL };
+	struct shcap_lag_input li;
+	struct shcap_lag_result r;
+	double tp[12], vp[12], lag[12], sum = 0, back[12], v;
+	size_t dims[1] = { 10 };
+	shcap_h5 *f = NULL, *g = NULL;
+	int st, np = 0, worst = 0;
+
+	st = write_moments(in, 5.0 / 3) ? SHCAP_EIO : 0;
+	st = st ? st : shcap_h5_open(in, &f);
+	st = st ? st : shcap_lag_read(f, &li);
+	ok(!st && li.series.n == 241 && li.series.height && li.series.dN && li.ca == 0.15 &&
+	   li.omega == 5.0 / 3 && li.height == 2,
+	   "shcap_lag_read: 241 samples with height and dN, Ca, Omega and H (%s)",
+	   st ? shcap_errmsg() : "ok");
+	if (st)
+		goto done;
+	par.omega = li.omega;
+	st = shcap_lag_analyse(&li.series, &par, &r);
+	st = st ? st : shcap_lag_peak_list(&li.series, &par, &r, tp, vp, lag, &np);
+	for (int k = 0; k < np; k++) {
+		sum += lag[k];
+		worst |= fabs(lag[k] - 0.13) > 1e-6 || fabs(vp[k] - 0.25) > 1e-6;
+		worst |= k && !(tp[k] > tp[k - 1]);
+	}
+	ok(!st && np == 10 && np == r.n_peaks && !worst,
+	   "peak list: the 10 peaks of 5 periods in time order, each lag 0.13 and D^ 0.25 "
+	   "to 1e-6 (the accuracy of t-lag's cos² checks)");
+	ok(np > 0 && sum / np == r.phase_lag, "peak list: its mean lag is the phase lag, bit for bit");
+	ok(shcap_lag_peak_list(&li.series, &par, &(struct shcap_lag_result){ .periods = 0 }, tp,
+	                       vp, lag, &np) == SHCAP_EINVAL && np == 0,
+	   "peak list of a result without whole periods: EINVAL");
+
+	st = shcap_h5_create(out, &g);
+	st = st ? st : shcap_lag_write(f, &li, &par, &r, g);
+	st = st ? st : shcap_h5_commit(g);
+	g = NULL;
+	st = st ? st : shcap_h5_open(out, &g);
+	st = st ? st : shcap_h5_get_double(g, "/lag", "phase_lag", &v);
+	st = st ? st : shcap_h5_read_doubles(g, "/lag/peak_lag", 1, dims, back);
+	ok(!st && v == r.phase_lag && !memcmp(back, lag, 10 * sizeof *back) &&
+	   shcap_h5_has(g, "/moments/d_hat") && shcap_h5_has(g, "/scene"),
+	   "shcap_lag_write: /lag@phase_lag and /lag/peak_lag as computed, /moments and /scene "
+	   "carried (%s)", st ? shcap_errmsg() : "ok");
+	shcap_lag_input_free(&li);
+	shcap_lag_input_free(&li);
+	ok(li.buf == NULL && li.series.n == 0, "shcap_lag_input_free twice is safe");
+	st = shcap_lag_read(g, &li) || shcap_lag_read(f, &li);
+	shcap_lag_input_free(&li);
+	ok(!st, "the written file reads back as moments too");
+	shcap_h5_close(g);
+	g = NULL;
+
+	/* a file without /moments */
+	st = shcap_h5_create(out, &g);
+	st = st ? st : shcap_h5_mkgroup(g, "/scene");
+	st = st ? st : shcap_h5_commit(g);
+	g = NULL;
+	st = st ? st : shcap_h5_open(out, &g);
+	ok(!st && shcap_lag_read(g, &li) == SHCAP_EFORMAT && strstr(shcap_errmsg(), "/moments") &&
+	   li.buf == NULL, "no /moments: EFORMAT naming it, nothing to free");
+done:
+	shcap_h5_close(f);
+	shcap_h5_close(g);
+	if (in)
+		remove(in);
+	if (out)
+		remove(out);
+	free(in), free(out);
+}
+
 int main(int argc, char **argv)
 {
 	if (argc == 4 && !strcmp(argv[1], "--write-moments"))
@@ -242,5 +341,6 @@ int main(int argc, char **argv)
 	check_auto();
 	check_steady();
 	check_errors();
+	check_files();
 	return done_testing();
 }
