@@ -131,5 +131,9 @@ if command -v mandoc >/dev/null 2>&1; then
 	synopsis_lists shcap-moments --tsv --keep-state "-o file"
 fi
 
+# -V; --help against the manual's SYNOPSIS (compared without white space)
+help_and_version shcap-moments
+long_options_in_man shcap-moments
+
 echo "1..$n"
 [ "$failed" -eq 0 ]

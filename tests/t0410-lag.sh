@@ -105,5 +105,9 @@ if command -v mandoc >/dev/null 2>&1; then
 	synopsis_lists shcap-lag --skip-periods --auto --tolerance --no-header "-o file"
 fi
 
+# -V; --help against the manual's SYNOPSIS (compared without white space)
+help_and_version shcap-lag
+long_options_in_man shcap-lag
+
 echo "1..$n"
 [ "$failed" -eq 0 ]
