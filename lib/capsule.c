@@ -1,3 +1,7 @@
+/* The right-hand side of the dynamics, u = u_inf + (1/8πCa) ∫ G·f dS (DESIGN §2): the
+ * membrane load of membrane.c on the fine grid, the single layer of stokes.c at the
+ * lowest adequate quadrature rung (below), the background shear, and the volume and
+ * top-degree energy that the stepper watches. Interface, scene and units: capsule.h. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,3 +1,8 @@
+/* The linearised membrane-plus-Stokes operator of the reference sphere (DESIGN §6),
+ * measured once, block by block per degree J in vector spherical harmonics (vsh.c), by
+ * applying the discrete right-hand side to small perturbations; then applied and
+ * inverted, (I − h L) y = b, in the frame of the capsule's rotation for the implicit
+ * steps of stepper.c. Interface: sphereop.h. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

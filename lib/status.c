@@ -1,3 +1,6 @@
+/* Status codes and the per-thread error message of every library function: the library
+ * records a detail with shcap_error() and never prints; tools print it. Interface:
+ * status.h. */
 #include <stdarg.h>
 #include <stdio.h>
 

@@ -1,3 +1,7 @@
+/* Adaptive time stepping of the capsule (DESIGN §6): GSL odeiv2 for the explicit
+ * Runge-Kutta pairs, and the extrapolated linearly implicit Euler methods imex2/3/4 with
+ * the sphere operator of sphereop.c as implicit part; every accepted step checked for
+ * instability (volume drift, top-degree energy, step size). Interface: stepper.h. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

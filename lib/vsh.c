@@ -1,3 +1,7 @@
+/* Vector spherical harmonics of Cartesian vector fields on the parameter sphere: the
+ * radial, poloidal and toroidal coefficients by quadrature on the grid of degree p + 1
+ * (exact), and back, for operators that are block-diagonal per degree (sphereop.c).
+ * Interface and conventions: vsh.h. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
