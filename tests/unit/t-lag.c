@@ -9,13 +9,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <gsl/gsl_math.h>
 
 #include "h5io.h"
 #include "lag.h"
 #include "status.h"
+#include "scratch.h"
 #include "tap.h"
 
 #define NMAX 4000
@@ -236,27 +236,11 @@ static int write_moments(const char *out, double om)
 	return st ? 1 : 0;
 }
 
-/* A scratch file name under $TMPDIR (created empty; the caller removes it). */
-static char *scratch_name(const char *what)
-{
-	const char *dir = getenv("TMPDIR");
-	char *path = malloc(4096);
-	int fd;
-
-	snprintf(path, 4096, "%s/t-lag-%s-XXXXXX", dir && *dir ? dir : "/tmp", what);
-	if ((fd = mkstemp(path)) < 0) {
-		free(path);
-		return NULL;
-	}
-	close(fd);
-	return path;
-}
-
 /* The file functions: /moments of write_moments() read, analysed, the peaks listed and
  * /lag written and read back, as shcap-lag does. */
 static void check_files(void)
 {
-	char *in = scratch_name("in"), *out = scratch_name("out");
+	char *in = scratch_name("t-lag", "in"), *out = scratch_name("t-lag", "out");
 	struct shcap_lag_params par = { 0, 0, 1, SHCAP_LAG_TOL };
 	struct shcap_lag_input li;
 	struct shcap_lag_result r;

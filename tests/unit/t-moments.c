@@ -8,7 +8,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -24,6 +23,7 @@
 #include "run.h"
 #include "sht.h"
 #include "status.h"
+#include "scratch.h"
 #include "tap.h"
 
 /* A shape x = c + R diag(a) ŷ (R a rotation), velocity u = U0 + Ω × x + E x. */
@@ -474,23 +474,6 @@ static int write_run(const char *meshfile, const char *out)
 
 /* ---- a whole file through the library (shcap_moments_source_read, _measure, _write) ---- */
 
-/* A scratch file name under $TMPDIR (the file is created empty; the caller removes it). */
-static char *scratch_name(const char *what)
-{
-	const char *dir = getenv("TMPDIR");
-	char *path = malloc(4096);
-	int fd;
-
-	snprintf(path, 4096, "%s/t-moments-%s-XXXXXX", dir && *dir ? dir : "/tmp", what);
-	fd = mkstemp(path);
-	if (fd < 0) {
-		free(path);
-		return NULL;
-	}
-	close(fd);
-	return path;
-}
-
 static shcap_mesh *ellipsoid_mesh(int p)
 {
 	struct shcap_mesh_spec spec;
@@ -539,7 +522,7 @@ static void check_whole_run(void)
 	const size_t nt = 150;
 	shcap_mesh *m = ellipsoid_mesh(6);
 	struct shcap_run_params par = steady_scene(m, SHCAP_LAW_SKALAK, 1.5);
-	char *run = scratch_name("run"), *out = scratch_name("out");
+	char *run = scratch_name("t-moments", "run"), *out = scratch_name("t-moments", "out");
 	struct shcap_moments_source src;
 	struct shcap_moments *res = calloc(3 * nt, sizeof *res), *ref = res + nt, *one = ref + nt;
 	shcap_h5 *f = NULL, *g = NULL;
@@ -628,7 +611,7 @@ static void check_mesh_and_no_velocity(void)
 {
 	shcap_mesh *m = ellipsoid_mesh(4);
 	struct shcap_run_params par = steady_scene(m, SHCAP_LAW_NEOHOOKEAN, 0);
-	char *path = scratch_name("mesh");
+	char *path = scratch_name("t-moments", "mesh");
 	struct shcap_moments_source src;
 	struct shcap_moments res[3];
 	shcap_h5 *f = NULL;
