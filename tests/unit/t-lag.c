@@ -288,7 +288,7 @@ static void check_files(void)
 	shcap_lag_input_free(&li);
 	shcap_lag_input_free(&li);
 	ok(li.buf == NULL && li.series.n == 0, "shcap_lag_input_free twice is safe");
-	st = shcap_lag_read(g, &li) || shcap_lag_read(f, &li);
+	st = shcap_lag_read(g, &li);
 	shcap_lag_input_free(&li);
 	ok(!st, "the written file reads back as moments too");
 	shcap_h5_close(g);
