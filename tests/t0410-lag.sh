@@ -59,6 +59,9 @@ if [ -x "$TESTBIN/t-lag" ] && "$TESTBIN/t-lag" --write-moments osc.h5 1.66666666
 	exits_with 1 "too short" shcap-lag -o x.h5 --skip-periods 6 osc.h5 && ! [ -e x.h5 ] &&
 		! [ -e x.h5.partial ]
 	report $? "run too short with -o: no output file left"
+	exits_with 1 "too short: it ends at t = [0-9.]*, before the transient of 10 periods ends" \
+		shcap-lag --skip-periods 10 osc.h5 && ! grep -q -- "-[0-9]" log
+	report $? "a run that ends before the transient does: 'too short', said so, no negative count of periods"
 else
 	report 1 "synthetic moments: helper $TESTBIN/t-lag"
 fi
@@ -101,6 +104,10 @@ if command -v mandoc >/dev/null 2>&1; then
 	mandoc_clean "$MAN/man1/shcap-lag.1" "shcap-lag.1: mandoc -Tlint -W warning clean"
 	synopsis_lists shcap-lag --skip-periods --auto --tolerance --no-header "-o file"
 fi
+
+# -V; --help against the manual's SYNOPSIS (compared without white space)
+help_and_version shcap-lag
+long_options_in_man shcap-lag
 
 echo "1..$n"
 [ "$failed" -eq 0 ]
