@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "export.h"
@@ -118,17 +117,6 @@ static const char *base_name(const char *path)
 	return s ? s + 1 : path;
 }
 
-/* Neither output may be the input: the run file is never modified. */
-static void check_not_input(const char *in, const char *out)
-{
-	struct stat a, b;
-
-	if (!strcmp(in, "-") || stat(in, &a) != 0 || stat(out, &b) != 0)
-		return;
-	if (a.st_dev == b.st_dev && a.st_ino == b.st_ino)
-		tool_usage("%s is the input file: shcap-export never modifies the run", out);
-}
-
 static void parse(int argc, char **argv, struct args *a)
 {
 	const char *out = NULL;
@@ -164,8 +152,6 @@ static void parse(int argc, char **argv, struct args *a)
 	a->fields = fields_name(a->xmf);
 	if (strchr(base_name(a->fields), ':'))
 		tool_usage("%s: XDMF cannot name an HDF5 file with ':' in its name", a->fields);
-	check_not_input(a->in, a->xmf);
-	check_not_input(a->in, a->fields);
 }
 
 /* The stored state nearest to each requested time, checked against the run's span. */
@@ -278,6 +264,12 @@ int main(int argc, char **argv)
 	tool_init(argv[0], usage);
 	parse(argc, argv, &a);
 	f = tool_open(a.in);
+	/* neither output may be the input, nor their temporary files: the run is only read
+	 * (the data file is checked again by tool_create) */
+	if (a.xmf) {
+		tool_check_output(a.xmf);
+		tool_check_output(a.fields);
+	}
 	if ((st = shcap_export_input_read(f, &in)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	if (a.ntimes) {

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
@@ -165,6 +166,16 @@ static _Noreturn void die_exit(int code, int keep_hdf5)
 	_exit(code);
 }
 
+/* Abort the output being written, if any, removing its temporary file. */
+static void discard_output(void)
+{
+	if (output) {
+		output_tmp[0] = 0;
+		shcap_h5_abort(output);
+		output = NULL;
+	}
+}
+
 _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 {
 	va_list ap;
@@ -182,11 +193,7 @@ _Noreturn void tool_die(int status, const char *file, const char *fmt, ...)
 	}
 	fputc('\n', stderr);
 	writers = !closing_failed && other_writers(output ? shcap_h5_id(output) : -1);
-	if (output) {
-		output_tmp[0] = 0;
-		shcap_h5_abort(output);
-		output = NULL;
-	}
+	discard_output();
 	die_exit(status ? tool_exit_status(status) : TOOL_EXIT_FAIL, writers);
 }
 
@@ -239,6 +246,89 @@ static const char *out_name(const char *path)
 	return strcmp(path, "-") ? path : "standard output";
 }
 
+/* The files opened through tool_open, by device and inode (a name can be a symlink or
+ * a hard link), so that no output replaces or truncates one of them. */
+struct input {
+	dev_t dev;
+	ino_t ino;
+	char *name; /* as given ("-": standard input) */
+};
+static struct input *inputs;
+static size_t ninputs;
+
+/* Remember the file behind path ("-": standard input, when it is a regular file that
+ * was redirected, as in "< run.h5"); one that cannot be stat'ed is not remembered (it
+ * was opened, so that is a race with its removal and there is nothing to protect). */
+static void remember_input(const char *path)
+{
+	struct stat sb;
+	struct input *n;
+	int ok = strcmp(path, "-") ? stat(path, &sb) == 0 : fstat(STDIN_FILENO, &sb) == 0;
+
+	if (!ok || !S_ISREG(sb.st_mode))
+		return;
+	if (!(n = realloc(inputs, (ninputs + 1) * sizeof *n)))
+		tool_die(SHCAP_ENOMEM, NULL, "out of memory");
+	inputs = n;
+	if (!(inputs[ninputs].name = strdup(path)))
+		tool_die(SHCAP_ENOMEM, NULL, "out of memory");
+	inputs[ninputs].dev = sb.st_dev;
+	inputs[ninputs].ino = sb.st_ino;
+	ninputs++;
+}
+
+/* The input that the file path is, or NULL (also when path does not exist). */
+static const char *input_at(const char *path)
+{
+	struct stat sb;
+
+	if (stat(path, &sb) != 0)
+		return NULL;
+	for (size_t i = 0; i < ninputs; i++)
+		if (inputs[i].dev == sb.st_dev && inputs[i].ino == sb.st_ino)
+			return inputs[i].name;
+	return NULL;
+}
+
+/* Refuse out, whose file (or, when tmp, whose temporary file) is the input in (a path,
+ * or "-"): a usage error, after discarding an output already being written, as
+ * tool_die does. */
+static _Noreturn void refuse_output(const char *out, int tmp, const char *in)
+{
+	char name[4096], what[4200];
+
+	snprintf(name, sizeof name, "%s%s", out, tmp ? SHCAP_H5_SUFFIX : "");
+	if (tmp)
+		snprintf(what, sizeof what, "its temporary file %s is ", name);
+	else
+		snprintf(what, sizeof what, "is ");
+	discard_output();
+	if (!strcmp(in, name))
+		tool_usage("%s: %sthe input file: writing would destroy the input; nothing "
+		           "written", out, what);
+	tool_usage("%s: %sthe same file as %s%s: writing would destroy the input; nothing "
+	           "written", out, what, strcmp(in, "-") ? "the input " : "", in_name(in));
+}
+
+void tool_check_output(const char *path)
+{
+	size_t n = strlen(path) + sizeof SHCAP_H5_SUFFIX;
+	const char *in;
+	char *tmp;
+
+	if (!strcmp(path, "-") || !ninputs)
+		return;
+	if ((in = input_at(path)))
+		refuse_output(path, 0, in);
+	if (!(tmp = malloc(n)))
+		tool_die(SHCAP_ENOMEM, NULL, "out of memory");
+	snprintf(tmp, n, "%s%s", path, SHCAP_H5_SUFFIX);
+	in = input_at(tmp);
+	free(tmp);
+	if (in)
+		refuse_output(path, 1, in);
+}
+
 shcap_h5 *tool_open(const char *path)
 {
 	shcap_h5 *f;
@@ -246,6 +336,7 @@ shcap_h5 *tool_open(const char *path)
 
 	if (st)
 		tool_die(st, in_name(path), NULL);
+	remember_input(path);
 	return f;
 }
 
@@ -253,9 +344,10 @@ shcap_h5 *tool_create(const char *path)
 {
 	shcap_h5 *f;
 	const char *tmp;
-	int st = shcap_h5_create(path, &f);
+	int st;
 
-	if (st)
+	tool_check_output(path);
+	if ((st = shcap_h5_create(path, &f)))
 		tool_die(st, out_name(path), NULL);
 	output = f;
 	tmp = shcap_h5_tmpname(f);

@@ -2,8 +2,9 @@
  *
  * Messages go to stderr as "TOOL: FILE: what is wrong" or "TOOL: what is wrong".
  * Exit status, the same for every tool (documented in shcap(5) and each tool's page):
- *   0 success, 1 runtime or data error, 2 usage error, 3 run stopped by a detected
- *   instability, 4 run interrupted (what was written stays valid). */
+ *   0 success, 1 runtime or data error, 2 usage error (an output that is an input
+ *   included), 3 run stopped by a detected instability, 4 run interrupted (what was
+ *   written stays valid). */
 #ifndef SHCAP_TOOL_H
 #define SHCAP_TOOL_H
 
@@ -52,9 +53,17 @@ void tool_parse_double(const char *opt, const char *arg, double min, double max,
                        double *out);
 void tool_parse_int(const char *opt, const char *arg, int min, int max, int *out);
 
-/* Open an input ("-": standard input) or die. */
+/* Open an input ("-": standard input) or die. The file is remembered (device and inode;
+ * standard input when it is a regular file) so that no output can replace it: open the
+ * inputs before creating the outputs. */
 shcap_h5 *tool_open(const char *path);
-/* Create the output ("-": standard output) or die; it is aborted if the tool dies. */
+/* Usage error (exit 2, nothing written) when path or its temporary file path.partial is
+ * a file opened by tool_open, under any name (a symlink, a hard link): writing would
+ * replace or truncate the input. "-" and a path that does not exist pass. tool_create
+ * calls it; a tool writing a file by other means calls it first. */
+void tool_check_output(const char *path);
+/* Create the output ("-": standard output) after tool_check_output, or die; it is
+ * aborted if the tool dies. */
 shcap_h5 *tool_create(const char *path);
 /* Commit the output created by tool_create or die (leaving no file). */
 void tool_commit(shcap_h5 *f);
