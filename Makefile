@@ -177,6 +177,16 @@ $(BUILD)/fuzz-read: tests/fuzz/fuzz-read.c tests/fuzz/fuzz.h $(BUILD)/libshcap.a
 	$(CC) $(CPPFLAGS) -Itests/fuzz $(CFLAGS) -fsanitize=fuzzer -o $@ tests/fuzz/fuzz-read.c \
 	  $(BUILD)/libshcap.a $(LDLIBS)
 
+# The HDF5 flavour and the flags a build would use, one "NAME = value" a line
+# (tests/t0520-hdf5-flavour.sh checks them against crafted .pc files).
+.PHONY: print-flags
+print-flags:
+	@echo 'HDF5_PC = $(HDF5_PC)'
+	@echo 'CPPFLAGS = $(CPPFLAGS)'
+	@echo 'CFLAGS = $(CFLAGS)'
+	@echo 'LDFLAGS = $(LDFLAGS)'
+	@echo 'LDLIBS = $(LDLIBS)'
+
 lint-man:
 	mandoc -Tlint -W warning $(MAN1) $(MAN5)
 
@@ -189,7 +199,8 @@ lint-man:
 GNUPLOT   = $(wildcard share/gnuplot/*.gp)
 PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
             -e 's|@INCDIR@|$(INCDIR)|g' -e 's|@DATADIR@|$(DATADIR)|g' \
-            -e 's|@VERSION@|$(VERSION)|g'
+            -e 's|@VERSION@|$(VERSION)|g' -e 's|@HDF5_PC@|$(HDF5_PC)|g' \
+            -e 's|@HDF5_HL@|$(HDF5_HL)|g'
 
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCDIR)/shcap \

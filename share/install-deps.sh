@@ -3,9 +3,12 @@
 # Debian/Ubuntu: through apt-get (as root, or with sudo). Elsewhere: name the packages.
 set -eu
 missing=""
-for pc in fftw3 gsl hdf5; do
+for pc in fftw3 gsl; do
   pkg-config --exists "$pc" 2>/dev/null || missing="$missing $pc"
 done
+# HDF5 as config.mk asks for it: the serial flavour by name (Debian), else hdf5
+pkg-config --exists hdf5-serial 2>/dev/null || pkg-config --exists hdf5 2>/dev/null ||
+  missing="$missing hdf5"
 tools=""
 command -v mandoc >/dev/null 2>&1 || tools="$tools mandoc"
 command -v h5ls >/dev/null 2>&1 || tools="$tools hdf5-tools"

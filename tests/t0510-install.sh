@@ -3,7 +3,9 @@
 # man5), libshcap.a, the public headers under include/shcap, shcap.pc and the gnuplot
 # scripts land where they should; the installed tools run; man(1) finds the pages; a
 # small C program built with `pkg-config --cflags --libs --static shcap` (warnings are
-# errors) transforms a field and back to 1e-13 and writes an shcap file; DESTDIR stages
+# errors) transforms a field and back to 1e-13 and writes an shcap file; shcap.pc
+# requires the HDF5 flavour of the build (hdf5-serial where it exists) and its flags hold
+# every library of every dependency (in any order, -L flags between them); DESTDIR stages
 # the same layout while shcap.pc names the real PREFIX; `make uninstall` leaves no file.
 # Only installs what is already built: the tree must be up to date (`make all`), so
 # that the test never builds beside a concurrent build. TAP on stdout.
@@ -72,8 +74,9 @@ else
 	skip "man not installed"
 fi
 
-# pkg-config
-export PKG_CONFIG_PATH="$P/lib/pkgconfig"
+# pkg-config: the installed shcap.pc first, then the caller's own directories (which
+# t0520 uses to stand a crafted HDF5 .pc in for the system's)
+export PKG_CONFIG_PATH="$P/lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
 if [ "$(pkg-config --modversion shcap 2>&1)" = "$version" ] &&
    [ "$(pkg-config --variable=prefix shcap)" = "$P" ] &&
    [ "$(pkg-config --variable=datadir shcap)" = "$P/share/shcap" ]; then
@@ -86,11 +89,23 @@ case " $libs " in
 *" -lshcap "*"-lhdf5_hl "*"-fopenmp "*" -lhdf5 "*) ok "--libs --static: -lshcap, then -lhdf5_hl, -fopenmp, and -lhdf5 after them" ;;
 *) nok "--libs --static: -lshcap, then -lhdf5_hl, -fopenmp, and -lhdf5 after them" "$libs" ;;
 esac
-for dep in fftw3 gsl hdf5; do
-	case " $libs " in
-	*" $(pkg-config --libs-only-l $dep | sed 's/ *$//') "*) ok "--libs --static has $dep's libraries" ;;
-	*) nok "--libs --static has $dep's libraries" "$libs" ;;
-	esac
+# HDF5 is the serial flavour where Debian installs it by name (config.mk)
+hdf5pc=hdf5
+pkg-config --exists hdf5-serial && hdf5pc=hdf5-serial
+requires=$(sed -n 's/^Requires.private: *//p' "$P/lib/pkgconfig/shcap.pc")
+if [ "$requires" = "fftw3 gsl $hdf5pc" ]; then
+	ok "shcap.pc: Requires.private: fftw3 gsl $hdf5pc (the flavour of the build)"
+else nok "shcap.pc: Requires.private: fftw3 gsl $hdf5pc (the flavour of the build)" \
+	"Requires.private: $requires"; fi
+# each library of each dependency is in the flags, word by word: a .pc may give -L
+# between them (hdf5-openmpi: -lhdf5 -L/usr/lib/x86_64-linux-gnu/openmpi/lib -lmpi)
+for dep in fftw3 gsl $hdf5pc; do
+	lost=""
+	for l in $(pkg-config --libs-only-l --static "$dep"); do
+		case " $libs " in *" $l "*) ;; *) lost="$lost $l" ;; esac
+	done
+	if [ -z "$lost" ]; then ok "--libs --static has $dep's libraries"
+	else nok "--libs --static has $dep's libraries" "missing:$lost" "$libs"; fi
 done
 
 cat > prog.c <<'EOF'
