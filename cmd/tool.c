@@ -292,9 +292,11 @@ static const char *input_at(const char *path)
 
 /* Refuse out, whose file (or, when tmp, whose temporary file) is the input in (a path,
  * or "-"): a usage error, after discarding an output already being written, as
- * tool_die does. */
+ * tool_die does. Replacing a name of the input (out itself) loses the input under that
+ * name; the temporary file is opened with O_TRUNC, which empties the input itself. */
 static _Noreturn void refuse_output(const char *out, int tmp, const char *in)
 {
+	const char *harm = tmp ? "writing would truncate the input" : "the output would replace it";
 	char name[4096], what[4200];
 
 	snprintf(name, sizeof name, "%s%s", out, tmp ? SHCAP_H5_SUFFIX : "");
@@ -304,10 +306,9 @@ static _Noreturn void refuse_output(const char *out, int tmp, const char *in)
 		snprintf(what, sizeof what, "is ");
 	discard_output();
 	if (!strcmp(in, name))
-		tool_usage("%s: %sthe input file: writing would destroy the input; nothing "
-		           "written", out, what);
-	tool_usage("%s: %sthe same file as %s%s: writing would destroy the input; nothing "
-	           "written", out, what, strcmp(in, "-") ? "the input " : "", in_name(in));
+		tool_usage("%s: %sthe input file: %s; nothing written", out, what, harm);
+	tool_usage("%s: %sthe same file as %s%s: %s; nothing written", out, what,
+	           strcmp(in, "-") ? "the input " : "", in_name(in), harm);
 }
 
 void tool_check_output(const char *path)
