@@ -133,6 +133,8 @@ int main(int argc, char **argv)
 	tool_init(argv[0], usage);
 	parse(argc, argv, &o);
 	f = tool_open(o.in);
+	if (o.out) /* before the work: an output that is the input is refused at once */
+		tool_check_output(o.out);
 	if ((st = shcap_lag_read(f, &in)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	o.par.omega = in.omega;

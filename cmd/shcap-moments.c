@@ -127,6 +127,8 @@ int main(int argc, char **argv)
 	tool_init(argv[0], usage);
 	parse(argc, argv, &tsv, &keep, &out, &inpath);
 	f = tool_open(inpath);
+	if (out) /* before the work: an output that is the input is refused at once */
+		tool_check_output(out);
 	if ((st = shcap_moments_source_read(f, &src)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	if (!(res = calloc(src.nt, sizeof *res)))
