@@ -252,19 +252,6 @@ int shcap_export_profile(int p, const double *x_coef, size_t n, double *theta,
 	return 0;
 }
 
-static int check_series(shcap_h5 *run, const char *path, size_t nt, size_t ncoef)
-{
-	size_t dims[SHCAP_H5_MAXRANK];
-	int rank, st;
-
-	if ((st = shcap_h5_shape(run, path, &rank, dims)))
-		return st;
-	if (rank != 3 || dims[0] != nt || dims[1] != 3 || dims[2] != ncoef)
-		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
-		                   "%zux3x%zu", path, nt, ncoef);
-	return 0;
-}
-
 void shcap_export_input_free(struct shcap_export_input *in)
 {
 	if (!in)
@@ -292,10 +279,10 @@ int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 		st = shcap_error(SHCAP_EFORMAT, "/state holds no states");
 		goto fail;
 	}
-	if ((st = check_series(run, "/state/x", in->nt, in->mesh->ncoef)))
+	if ((st = shcap_state_check(run, "/state/x", in->nt, in->mesh->ncoef)))
 		goto fail;
 	in->has_u = shcap_h5_has(run, "/state/u");
-	if (in->has_u && (st = check_series(run, "/state/u", in->nt, in->mesh->ncoef)))
+	if (in->has_u && (st = shcap_state_check(run, "/state/u", in->nt, in->mesh->ncoef)))
 		goto fail;
 	return 0;
 fail:

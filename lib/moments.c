@@ -478,20 +478,6 @@ int shcap_moments_available(const struct shcap_moments_source *src,
 	       (q->needs == SHCAP_MOMENTS_NEEDS_F && src->has_scene);
 }
 
-/* /state/NAME must be [nt][3][ncoef] */
-static int check_state_shape(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
-{
-	size_t dims[SHCAP_H5_MAXRANK];
-	int rank, st;
-
-	if ((st = shcap_h5_shape(f, path, &rank, dims)))
-		return st;
-	if (rank != 3 || dims[0] != nt || dims[1] != 3 || dims[2] != ncoef)
-		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
-		                   "%zux3x%zu", path, nt, ncoef);
-	return 0;
-}
-
 /* The scene gives the membrane law (for the load) and Ca, Omega; a bare mesh has none. */
 static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
 {
@@ -508,10 +494,10 @@ static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
 		return st;
 	if (src->nt == 0)
 		return shcap_error(SHCAP_EFORMAT, "/state holds no states");
-	if ((st = check_state_shape(f, "/state/x", src->nt, src->mesh->ncoef)))
+	if ((st = shcap_state_check(f, "/state/x", src->nt, src->mesh->ncoef)))
 		return st;
 	src->has_u = shcap_h5_has(f, "/state/u");
-	if (src->has_u && (st = check_state_shape(f, "/state/u", src->nt, src->mesh->ncoef)))
+	if (src->has_u && (st = shcap_state_check(f, "/state/u", src->nt, src->mesh->ncoef)))
 		return st;
 	return 0;
 }

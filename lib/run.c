@@ -32,6 +32,19 @@ int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, 
 	return 0;
 }
 
+int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	int rank, st;
+
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 3 || dims[0] != nt || dims[1] != 3 || dims[2] != ncoef)
+		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
+		                   "%zux3x%zu", path, nt, ncoef);
+	return 0;
+}
+
 static int state_create(shcap_h5 *f, size_t ncoef)
 {
 	size_t dims[2] = { 3, ncoef };

@@ -18,6 +18,9 @@
 int shcap_state_count(shcap_h5 *f, size_t *n);
 int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
                      double *h);
+/* 0 when dataset path (/state/x or /state/u) holds nt states of 3 x ncoef, else
+ * SHCAP_EFORMAT naming it and the shape expected. */
+int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef);
 
 /* For --resume: 0 when f's /scene agrees with par in everything but t_end
  * (shcap_scene_compare) and par->t_end is not before the last stored state; else

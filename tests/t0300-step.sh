@@ -231,6 +231,7 @@ else skip "no script(1) for a terminal"; fi
 
 # ---- -V, --help against the manual (help.txt, man.txt) ----
 help_and_version shcap-step
+long_options_in_man shcap-step
 missing=""
 for o in $(grep -o -- '--[a-z][a-z-]*' help.txt | sort -u); do
 	sed -n '/^OPTIONS/,/^DATASETS/p' man.txt | grep -- '^     -' | grep -q -- "$o\>" ||
