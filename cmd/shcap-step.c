@@ -100,7 +100,7 @@ static void parse_choice(int c, struct options *o)
 			o->par.scene.law = SHCAP_LAW_SKALAK;
 		else
 			tool_usage("--law: expected neo-hookean or skalak, got '%s'", optarg);
-	} else if ((o->par.method = shcap_method_parse(optarg)) < 0) {
+	} else if ((o->par.method = shcap_stepper_method_parse(optarg)) < 0) {
 		tool_usage("--method: expected imex4, imex3, imex2, rkf45, rkck or rk8pd, "
 		           "got '%s'", optarg);
 	}

@@ -11,16 +11,8 @@
 #include "h5io.h"
 #include "mesh.h"
 #include "scene.h"
+#include "state.h"
 #include "stepper.h"
-
-/* Number of stored states, and state i: time, positions and velocities (3 x ncoef each;
- * u may be NULL), and the proposed next step h (may be NULL). */
-int shcap_state_count(shcap_h5 *f, size_t *n);
-int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
-                     double *h);
-/* 0 when dataset path (/state/x or /state/u) holds nt states of 3 x ncoef, else
- * SHCAP_EFORMAT naming it and the shape expected. */
-int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef);
 
 /* For --resume: 0 when f's /scene agrees with par in everything but t_end
  * (shcap_scene_compare) and par->t_end is not before the last stored state; else

@@ -92,7 +92,9 @@ static const char *name_of(const struct shcap_run_params *par, const struct row 
 
 	if (r->kind == LAW)
 		return v >= 0 && v < 2 ? law_names[v] : NULL;
-	return v >= 0 && shcap_method_parse(shcap_method_name(v)) == v ? shcap_method_name(v) : NULL;
+	if (v < 0 || shcap_stepper_method_parse(shcap_stepper_method_name(v)) != v)
+		return NULL;
+	return shcap_stepper_method_name(v);
 }
 
 static int check_row(const struct shcap_run_params *par, const struct row *r)
@@ -171,7 +173,7 @@ static int read_name(shcap_h5 *f, const struct row *r, int *out)
 	if (st)
 		return st;
 	*out = r->kind == LAW ? (!strcmp(s, law_names[0]) ? 0 : !strcmp(s, law_names[1]) ? 1 : -1)
-	                      : shcap_method_parse(s);
+	                      : shcap_stepper_method_parse(s);
 	if (*out < 0)
 		st = shcap_error(SHCAP_EFORMAT, "/scene@%s: unknown %s '%s'", r->a.name, r->a.name, s);
 	free(s);

@@ -241,7 +241,7 @@ int shcap_sphereop_rates(const shcap_sphereop *op, int J, double blk[4], double 
 	return 0;
 }
 
-int shcap_rotation_of(int p, const double *x_coef, double R[9])
+int shcap_sphereop_rotation_of(int p, const double *x_coef, double R[9])
 {
 	size_t nc = shcap_sht_ncoef(p);
 	int col[3] = { shcap_sht_index(1, 1), shcap_sht_index(1, -1), shcap_sht_index(1, 0) };

@@ -34,6 +34,6 @@ int shcap_sphereop_rates(const shcap_sphereop *op, int J, double blk[4], double 
 
 /* Rotation R of the best rigid fit x ~ c + R U X of the degree-1 part of x_coef (polar
  * decomposition of the linear map), row-major 3x3. */
-int shcap_rotation_of(int p, const double *x_coef, double R[9]);
+int shcap_sphereop_rotation_of(int p, const double *x_coef, double R[9]);
 
 #endif

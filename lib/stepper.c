@@ -39,7 +39,7 @@ struct shcap_stepper {
 	void *progress_ctx;
 };
 
-int shcap_method_parse(const char *name)
+int shcap_stepper_method_parse(const char *name)
 {
 	for (int i = 0; i < (int)(sizeof method_names / sizeof *method_names); i++)
 		if (!strcmp(name, method_names[i]))
@@ -47,7 +47,7 @@ int shcap_method_parse(const char *name)
 	return -1;
 }
 
-const char *shcap_method_name(int method)
+const char *shcap_stepper_method_name(int method)
 {
 	return method >= 0 && method <= SHCAP_METHOD_IMEX4 ? method_names[method] : "unknown";
 }
@@ -301,7 +301,7 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 			dt = t1 - *t;
 
 		if (!have_k0) {
-			if ((s = shcap_rotation_of(st->p, x, R)) ||
+			if ((s = shcap_sphereop_rotation_of(st->p, x, R)) ||
 			    (s = shcap_capsule_velocity(st->cap, *t, x, st->k0)))
 				return shcap_error(SHCAP_EUNSTABLE, "unstable at t = %.6g: %s", *t,
 				                   shcap_errmsg());

@@ -24,8 +24,8 @@ enum shcap_method {
 #define SHCAP_IMEX_MAXORDER 4
 
 /* Method by name ("rkf45", "rkck", "rk8pd", "imex2", "imex3", "imex4"); -1 if unknown. */
-int shcap_method_parse(const char *name);
-const char *shcap_method_name(int method);
+int shcap_stepper_method_parse(const char *name);
+const char *shcap_stepper_method_name(int method);
 
 struct shcap_stepper_stats {
 	long steps;        /* accepted steps */

@@ -51,7 +51,7 @@ static void run(int p, double ca, int method, double tol, double quad_tol)
 		if (evals[l])
 			k += snprintf(used + k, sizeof used - k, "%s%dx%ld", k ? "," : "", deg[l], evals[l]);
 	printf("%4d %7.3f %7s %8.0e %6.0e %6ld %6ld %7ld %9.2f %9.2f %8.1f %s%s\n", p, ca,
-	       shcap_method_name(method), tol, quad_tol, S->steps, S->rejected, S->rhs_evals,
+	       shcap_stepper_method_name(method), tol, quad_tol, S->steps, S->rejected, S->rhs_evals,
 	       setup, wall, setup + 5 * (wall - setup), used, r ? " stopped" : "");
 	shcap_stepper_free(st);
 	shcap_capsule_free(cap);

@@ -82,27 +82,27 @@ static void unbounded_shear(int method, int nref)
 	double worst = 0, V0;
 
 	if (!ok(sim_init(&s, 8, 0.15, 0, 0, method, 1e-6) == 0, "%s: set up p = 8, Ca = 0.15",
-	        shcap_method_name(method)))
+	        shcap_stepper_method_name(method)))
 		return;
 	/* the membrane starts stress-free: D = t/2 + O(t^2), ~0.6% low at t = 0.01 */
 	sim_to(&s, 0.01);
 	V0 = 4 * M_PI / 3;
 	ok_rel(s.m.d_taylor, 0.01 / 2, 0.01, "%s: early time D = t/2 (t = 0.01, 1%%)",
-	       shcap_method_name(method));
+	       shcap_stepper_method_name(method));
 	for (int i = 0; i < nref; i++) {
 		if (sim_to(&s, ref_t[i]))
 			break;
 		worst = fmax(worst, fabs(s.m.d_taylor - ref_d[i]));
 	}
 	ok_abs(worst, 0, 3e-4, "%s: D(t) follows the independent reference run, t = 0.5..%g "
-	       "(abs 3e-4; the reference holds ~3 digits)", shcap_method_name(method),
+	       "(abs 3e-4; the reference holds ~3 digits)", shcap_stepper_method_name(method),
 	       ref_t[nref - 1]);
 	if (nref == 8)
 		ok(s.m.d_taylor > 0.26 && s.m.d_taylor < 0.28,
 		   "%s: steady Taylor D = %.4f within the published 0.26-0.28",
-		   shcap_method_name(method), s.m.d_taylor);
+		   shcap_stepper_method_name(method), s.m.d_taylor);
 	ok_rel(s.m.volume, V0, 1e-4, "%s: volume conserved to 1e-4 over t = %g",
-	       shcap_method_name(method), ref_t[nref - 1]);
+	       shcap_stepper_method_name(method), ref_t[nref - 1]);
 	sim_free(&s);
 }
 

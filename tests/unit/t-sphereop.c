@@ -116,7 +116,7 @@ int main(void)
 		for (int k = 0; k < 3; k++)
 			xr[k * nc + i] = Rt[3 * k] * X[i] + Rt[3 * k + 1] * X[nc + i] + Rt[3 * k + 2] * X[2 * nc + i];
 	xr[nc] += 2.5; /* and translated */
-	ok(shcap_rotation_of(p, xr, R) == 0, "rotation of a rotated sphere is found");
+	ok(shcap_sphereop_rotation_of(p, xr, R) == 0, "rotation of a rotated sphere is found");
 	double re = 0;
 	for (int i = 0; i < 9; i++)
 		re = fmax(re, fabs(R[i] - Rt[i]));

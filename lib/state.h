@@ -1,0 +1,32 @@
+/* The states of a run, group /state of shcap(5): one row per output time in each of
+ * /state/t, /state/x, /state/u (3 x ncoef position and velocity coefficients) and
+ * /state/h (the step proposed next), streamed by shcap-step and flushed one by one so
+ * that a killed run keeps what it computed; /state/t is appended last, so its length
+ * counts the complete states. */
+#ifndef SHCAP_STATE_H
+#define SHCAP_STATE_H
+
+#include <stddef.h>
+
+#include "h5io.h"
+
+/* Create the empty series for ncoef coefficients, and /state@complete = 0. */
+int shcap_state_create(shcap_h5 *f, size_t ncoef);
+/* Append the state at time t (x, u: 3 x ncoef; h the next step) and flush the file. */
+int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
+                       const double *u, double h);
+/* Number of stored states, and state i: time, positions and velocities (3 x ncoef each;
+ * u may be NULL), and the proposed next step h (may be NULL). */
+int shcap_state_count(shcap_h5 *f, size_t *n);
+int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
+                     double *h);
+/* The time of the last complete state; SHCAP_EFORMAT when there is none. */
+int shcap_state_last_time(shcap_h5 *f, double *t);
+/* 0 when dataset path (/state/x or /state/u) holds nt states of 3 x ncoef, else
+ * SHCAP_EFORMAT naming it and the shape expected. */
+int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef);
+/* Cut every series of a partial file to the shortest (a kill between the appends of
+ * one state, or damage); n the states left. SHCAP_EFORMAT when none is left. */
+int shcap_state_realign(shcap_h5 *f, size_t *n);
+
+#endif
