@@ -4,7 +4,9 @@
 # it cannot use exits 1 with "shcap-step: FILE: what is wrong" and leaves neither OUT nor
 # OUT.partial; a detected instability (volume drift or top-degree energy past a bound)
 # exits 3, leaves no OUT, and keeps in OUT.partial the states before it, finite and equal
-# to those of an unbounded run, with /run@status naming the reason. TAP on stdout.
+# to those of the same run without the bound, with /run@status naming the reason; a
+# blow-up inside explicit steps is rejected step by step until the drift stops the run.
+# TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -87,10 +89,11 @@ head -c 1200 m.h5 > trunc.h5
 fail "a truncated mesh file" "shcap-step: trunc.h5: " trunc.h5
 mkdir adir
 fail "a directory as input" "shcap-step: adir: " adir
-"$step" -q --threads 1 --ca 0.2 --t-end 0.1 -o r.h5 m.h5
-if command -v h5copy >/dev/null 2>&1 && h5copy -i r.h5 -o nomesh.h5 -s /scene -d /scene; then
+if ! command -v h5copy >/dev/null 2>&1; then skip "no h5copy to make an HDF5 file without /mesh"
+elif "$step" -q --threads 1 --ca 0.2 --t-end 0.1 -o r.h5 m.h5 2>err.txt &&
+     h5copy -i r.h5 -o nomesh.h5 -s /scene -d /scene 2>>err.txt; then
 	fail "an HDF5 file without /mesh" "shcap-step: nomesh.h5: no group /mesh" nomesh.h5
-else skip "no h5copy to make an HDF5 file without /mesh"; fi
+else nok "an HDF5 file without /mesh: made from a run's /scene" "$(cat err.txt)"; fi
 fail "an output directory that does not exist" \
 	"shcap-step: nodir/out.h5: cannot create nodir/out.h5.partial: No such file or directory" \
 	-o nodir/out.h5 m.h5
@@ -154,14 +157,27 @@ if [ -z "${bad:-}" ]; then ok "all four /state series of the partial hold the sa
 else nok "all four /state series of the partial hold the same $k rows" "/state/$bad differs"; fi
 
 # a genuine blow-up: explicit steps far past 2.8 Ca/p, allowed by a loose tolerance, throw
-# a stage through the wall in the middle of a step after 3 states were stored
+# stages through the wall (the surface below y = 0) from t = 0.03 on; each such step is
+# rejected and retried smaller, and the run goes on until the volume drift passes its
+# bound in the step from t = 0.06: exit 3, the 7 states up to t = 0.06 kept
 rm -f b.h5 b.h5.partial
 "$step" -q --threads 1 --ca 0.005 --t-end 0.3 --dt-out 0.01 --tol 0.1 --method rkf45 \
-	-o b.h5 m.h5 >/dev/null 2>stderr.txt
+	-o b.h5 m.h5 >stdout.txt 2>stderr.txt
 rc=$?
-if [ $rc -eq 0 ] || { [ $rc -eq 3 ] && [ "$(states b.h5.partial)" -ge 1 ] && [ ! -e b.h5 ]; }; then
-	ok "a blow-up inside a step is rejected or stops as an instability (exit $rc)"
-else nok "a blow-up inside a step is rejected or stops as an instability, states kept" \
-	"exit $rc" "$(cat stderr.txt)" "$(ls b.h5* 2>/dev/null)"; fi
+s=$(attr b.h5.partial /run/status) k=$(states b.h5.partial) rej=$(attr b.h5.partial /run/rejected)
+case $s in "numerical instability: unstable at t = 0.06"*"(volume drift past its bound)"*) good=1 ;;
+	*) good=0 ;; esac
+if [ $rc -eq 3 ] && [ $good -eq 1 ] && [ ! -e b.h5 ] && [ "$k" = 7 ] &&
+   [ "$(attr b.h5.partial /run/t_reached)" = 0.06 ] &&
+   [ "$(attr b.h5.partial /state/complete)" = 0 ] && [ "${rej:-0}" -ge 1 ] &&
+   [ "$(h5dump -d /state/x b.h5.partial | grep -ci 'nan\|inf')" -eq 0 ]; then
+	ok "a blow-up inside a step: $rej steps rejected (stages through the wall), then exit 3 on the volume drift after t = 0.06, the 7 finite states to t = 0.06 kept"
+else nok "a blow-up inside a step: steps rejected, then exit 3 on the volume drift after t = 0.06, 7 finite states kept" \
+	"exit $rc, $k states, $rej rejected, status '$s'" "$(cat stderr.txt)" "$(ls b.h5* 2>/dev/null)"; fi
+if [ "$(wc -l < stderr.txt)" -eq 2 ] && [ ! -s stdout.txt ] &&
+   grep -q '^shcap-step: b.h5: unstable at t = 0.06[0-9]* (volume drift past its bound): volume drift 0.01' stderr.txt &&
+   grep -q '^shcap-step: b.h5: the 7 states up to t = 0.06 are kept in b.h5.partial$' stderr.txt; then
+	ok "a blow-up inside a step: stderr names the drift and the 7 states kept"
+else nok "a blow-up inside a step: stderr names the drift and the 7 states kept" "$(cat stderr.txt)"; fi
 
 echo "1..$n"
