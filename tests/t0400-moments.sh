@@ -76,20 +76,17 @@ else
 	report 1 "constructed run: helper $TESTBIN/t-moments"
 fi
 
-# --- DESIGN §7 cross-check, when the solver is built: far from the wall (H = 5, steady
-# shear, Ca 0.15, p = 6) u_lat follows the stresslet, -(9/64π)(a/h)² S_yy/Ca, within 15% ---
-if [ -x "$BIN/shcap-step" ]; then
-	shcap-mesh -q -p 6 --height 5 | shcap-step -q --ca 0.15 --t-end 10 |
-		shcap-moments -q --tsv >far.tsv 2>log
-	report $? "steady shear at H = 5: shcap-mesh | shcap-step | shcap-moments --tsv"
-	u=$(tsv_col far.tsv u_lat 101) h=$(tsv_col far.tsv centroid_y 101) syy=$(tsv_col far.tsv stresslet_yy 101)
-	awk -v u="$u" -v h="$h" -v s="$syy" 'BEGIN { f = -9 / (64 * atan2(0, -1)) * s / (h * h) / 0.15
-		printf "u_lat %g, stresslet formula %g, ratio %g\n", u, f, u / f
-		exit !(u / f > 0.85 && u / f < 1.15) }' >log
-	report $? "H = 5, t = 10: u_lat / stresslet formula within 15% ($(cat log))"
-else
-	echo "# shcap-step not built: stresslet cross-check skipped"
-fi
+# --- DESIGN §7 cross-check: far from the wall (H = 5, steady shear, Ca 0.15, p = 6)
+# u_lat follows the stresslet, -(9/64π)(a/h)² S_yy/Ca, within 15%; shcap-step is this
+# project's own tool: missing or failing, the pipeline test fails ---
+shcap-mesh -q -p 6 --height 5 | shcap-step -q --ca 0.15 --t-end 10 |
+	shcap-moments -q --tsv >far.tsv 2>log
+report $? "steady shear at H = 5: shcap-mesh | shcap-step | shcap-moments --tsv"
+u=$(tsv_col far.tsv u_lat 101) h=$(tsv_col far.tsv centroid_y 101) syy=$(tsv_col far.tsv stresslet_yy 101)
+awk -v u="$u" -v h="$h" -v s="$syy" 'BEGIN { f = -9 / (64 * atan2(0, -1)) * s / (h * h) / 0.15
+	printf "u_lat %g, stresslet formula %g, ratio %g\n", u, f, u / f
+	exit !(u / f > 0.85 && u / f < 1.15) }' >log
+report $? "H = 5, t = 10: u_lat / stresslet formula within 15% ($(cat log))"
 
 # --- bad input: exit 1, "shcap-moments: FILE: ...", no output file ---
 exits_with 1 "shcap-moments: nosuch.h5:" shcap-moments -o x.h5 nosuch.h5 && ! [ -e x.h5 ]
@@ -118,6 +115,9 @@ report $? "--help prints the options, exit 0"
 if command -v mandoc >/dev/null 2>&1; then
 	mandoc_clean "$MAN/man1/shcap-moments.1" "shcap-moments.1: mandoc -Tlint -W warning clean"
 	synopsis_lists shcap-moments --tsv --keep-state "-o file"
+else
+	skip "mandoc not installed: shcap-moments.1 not linted"
+	skip "mandoc not installed: the SYNOPSIS of shcap-moments.1 not read"
 fi
 
 echo "1..$n"

@@ -1,8 +1,8 @@
 #!/bin/sh
 # t0410-lag: shcap-lag on synthetic /moments with known answers (D^ = A + B cos^2 with
 # D^_peak 0.25 and lag 0.13, drift 3e-3, mean dN 1.5, 40 outputs per period), steady
-# shear, a too short run, bad input and usage; the issue's pipeline when shcap-step is
-# built; its man page. TAP on stdout.
+# shear, a too short run, bad input and usage; the issue's pipeline; its man page.
+# TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -84,22 +84,22 @@ report $? "--skip-periods -1 and 1.5: exit 2"
 exits_with 2 "standard output" shcap-lag -o - mesh.h5
 report $? "-o -: exit 2"
 
-# --- the issue's pipeline, when the solver is built ---
-if [ -x "$BIN/shcap-step" ]; then
-	shcap-mesh -q -p 8 | shcap-step -q --ca 0.15 --omega 1.6667 --periods 2 |
-		shcap-moments -q | shcap-lag -q >pipe.tsv 2>log
-	report $? "shcap-mesh -p 8 | shcap-step ... --periods 2 | shcap-moments | shcap-lag"
-	test "$(head -n 1 pipe.tsv)" = "$header" &&
-		awk -F '\t' 'NR == 2 { for (i = 1; i <= NF; i++) if ($i != $i + 0) exit 1; ok = 1 }
-			END { exit !(ok && NR == 2) }' pipe.tsv
-	report $? "pipeline: one header and one line of finite numbers"
-else
-	echo "# shcap-step not built: pipeline test skipped"
-fi
+# --- the issue's pipeline (shcap-step is this project's own tool: missing or failing,
+# the test fails) ---
+shcap-mesh -q -p 8 | shcap-step -q --ca 0.15 --omega 1.6667 --periods 2 |
+	shcap-moments -q | shcap-lag -q >pipe.tsv 2>log
+report $? "shcap-mesh -p 8 | shcap-step ... --periods 2 | shcap-moments | shcap-lag"
+test "$(head -n 1 pipe.tsv)" = "$header" &&
+	awk -F '\t' 'NR == 2 { for (i = 1; i <= NF; i++) if ($i != $i + 0) exit 1; ok = 1 }
+		END { exit !(ok && NR == 2) }' pipe.tsv
+report $? "pipeline: one header and one line of finite numbers"
 
 if command -v mandoc >/dev/null 2>&1; then
 	mandoc_clean "$MAN/man1/shcap-lag.1" "shcap-lag.1: mandoc -Tlint -W warning clean"
 	synopsis_lists shcap-lag --skip-periods --auto --tolerance --no-header "-o file"
+else
+	skip "mandoc not installed: shcap-lag.1 not linted"
+	skip "mandoc not installed: the SYNOPSIS of shcap-lag.1 not read"
 fi
 
 echo "1..$n"

@@ -15,9 +15,12 @@ scratch t0510
 unset MAKEFLAGS MAKELEVEL MFLAGS
 MAKE=${MAKE_CMD:-make}
 
+# make check builds first: a tree still out of date is a failure (a Makefile that
+# always rebuilds something, or prove run before make all), not a skip
 if ! $MAKE -s -q -C "$top" all >/dev/null 2>&1; then
-	echo "1..0 # SKIP the tree is not built (make all): this test installs, it does not build"
-	exit 0
+	nok "the tree is built and up to date (make -q all): this test installs, it does not build"
+	echo "1..$n"
+	exit 1
 fi
 if ! command -v pkg-config >/dev/null 2>&1; then
 	echo "1..0 # SKIP pkg-config not installed"

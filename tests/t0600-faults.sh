@@ -247,7 +247,7 @@ if [ -x "$craft" ]; then
 		else nok "... all four series hold the same 7 rows" "t $l x $(rows $how.h5 x) u $(rows $how.h5 u) h $(rows $how.h5 h)"; fi
 	done
 else
-	for i in 1 2 3 4 5 6; do skip "no $craft (make unit builds it)"; done
+	nok "$craft is there (make unit builds it): the uneven partials cannot be made"
 fi
 
 # a damaged partial (cut in half) is refused, and left for the user to look at

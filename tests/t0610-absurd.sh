@@ -181,9 +181,7 @@ if [ -x "$craft" ]; then
 	file shcap-lag "moments whose /moments@omega is -1" "shcap-lag: mom-om.h5: " \
 		-q -o out.h5 mom-om.h5
 else
-	for d in "mesh files through the wall" "scene files out of range"; do
-		skip "no $craft (make unit builds it) for $d"
-	done
+	nok "$craft is there (make unit builds it): no mesh files through the wall, no scene files out of range"
 fi
 
 echo "1..$n"
