@@ -9,7 +9,8 @@
  * by shcap_lag_analyse, the root attributes (history, version), and, for a file they
  * all took, the groups the tools copy from input to output (shcap_h5_copy). Every reader must
  * return a status for whatever bytes it is given: a crash, a sanitizer report, a leak
- * or a hang is a bug.
+ * or a hang is a bug. The replay also keeps what each reader refused (fuzz_message),
+ * which tests/fuzz/regress/EXPECT holds it to.
  *
  * Built with clang -fsanitize=fuzzer,address,undefined (the library with
  * -fsanitize=fuzzer-no-link, so coverage guides the mutations through shcap's own code;
@@ -43,6 +44,23 @@
  * moments and the membrane load, cheap enough to keep thousands of inputs a second. */
 #define NUMERICS_PMAX 6
 #define SERIES_MAX 100000  /* longest /moments series read (the tools read any length) */
+
+/* The refusals of the readers of one input, "reader: message" joined by "; " in the
+ * order read, and the status of the first; the replay compares them with
+ * tests/fuzz/regress/EXPECT. A part that is absent (no /state in a mesh file, no
+ * /moments before shcap-moments) is not a refusal. */
+static char refusals[1000];
+static int first_status;
+
+/* Record that reader refused the input with status st and the message msg. */
+static void refuse(const char *reader, int st, const char *msg)
+{
+	size_t k = strlen(refusals);
+
+	if (!first_status)
+		first_status = st;
+	snprintf(refusals + k, sizeof refusals - k, "%s%s: %s", k ? "; " : "", reader, msg);
+}
 
 /* Put data on standard input (a memory file, rewound), as a pipe would deliver it. */
 static int stdin_from(const uint8_t *data, size_t size)
@@ -100,15 +118,25 @@ static void read_states(shcap_h5 *f, const shcap_mesh *m, int law, double ca)
 {
 	size_t n = 0, nc = m->ncoef, pick[2];
 	double *x = malloc(6 * nc * sizeof *x), *u = x ? x + 3 * nc : NULL, t, h;
+	int st;
 
-	if (!x || shcap_state_count(f, &n) || n == 0) {
+	if (!x || !shcap_h5_has(f, "/state")) {
 		free(x);
 		return;
 	}
-	pick[0] = 0, pick[1] = n - 1;
-	for (int k = 0; k < 2; k++)
-		if (!shcap_state_read(f, nc, pick[k], &t, x, u, &h))
-			measure(m, x, u, law, ca);
+	if ((st = shcap_state_count(f, &n))) {
+		refuse("state", st, shcap_errmsg());
+		free(x);
+		return;
+	}
+	pick[0] = 0, pick[1] = n ? n - 1 : 0;
+	for (int k = 0; k < (n ? 2 : 0); k++) {
+		if ((st = shcap_state_read(f, nc, pick[k], &t, x, u, &h))) {
+			refuse("state", st, shcap_errmsg());
+			break;
+		}
+		measure(m, x, u, law, ca);
+	}
 	free(x);
 }
 
@@ -135,11 +163,18 @@ static void read_moments(shcap_h5 *f)
 	struct shcap_lag_result r;
 	size_t dims[SHCAP_H5_MAXRANK], n, want[2];
 	double *t, *d, *dn, *c = NULL, *hgt = NULL;
-	int rank;
+	int rank, st;
 
-	if (shcap_h5_shape(f, "/moments/t", &rank, dims) || rank != 1 || dims[0] < 2 ||
-	    dims[0] > SERIES_MAX)
+	if (!shcap_h5_has(f, "/moments"))
 		return;
+	if ((st = shcap_h5_shape(f, "/moments/t", &rank, dims))) {
+		refuse("moments", st, shcap_errmsg());
+		return;
+	}
+	if (rank != 1 || dims[0] < 2 || dims[0] > SERIES_MAX) {
+		refuse("moments", SHCAP_EFORMAT, "/moments/t is not a series of 2 to 100000 times");
+		return;
+	}
 	n = dims[0];
 	if (shcap_h5_get_double(f, "/moments", "omega", &par.omega))
 		par.omega = 0;
@@ -157,10 +192,13 @@ static void read_moments(shcap_h5 *f)
 	}
 	if (t && d) {
 		struct shcap_lag_series s = { n, t, d, hgt, dn };
-		shcap_lag_analyse(&s, &par, &r);
+		if ((st = shcap_lag_analyse(&s, &par, &r)))
+			refuse("lag", st, shcap_errmsg());
 		par.auto_skip = 1;
-		shcap_lag_analyse(&s, &par, &r);
-	}
+		if ((st = shcap_lag_analyse(&s, &par, &r)))
+			refuse("lag --auto", st, shcap_errmsg());
+	} else
+		refuse("moments", SHCAP_EFORMAT, "/moments/t or /moments/d_hat cannot be read");
 	free(t), free(d), free(dn), free(c), free(hgt);
 }
 
@@ -175,9 +213,11 @@ static void copy_groups(shcap_h5 *f)
 
 	if (shcap_h5_create("-", &o))
 		return;
-	for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++)
-		if (shcap_h5_has(f, groups[i]))
-			shcap_h5_copy(f, groups[i], o);
+	for (size_t i = 0; i < sizeof groups / sizeof groups[0]; i++) {
+		int st = shcap_h5_has(f, groups[i]) ? shcap_h5_copy(f, groups[i], o) : 0;
+		if (st)
+			refuse("copy", st, shcap_errmsg());
+	}
 	shcap_h5_abort(o);
 }
 
@@ -194,27 +234,26 @@ static void check_closed(void)
 	}
 }
 
-static char first_msg[400];
-
-const char *fuzz_message(void) { return first_msg; }
+const char *fuzz_message(void) { return refusals; }
 
 /* Whatever the readers say, say nothing: only crashes count. Returns the status of
- * the first reader that refused the file (0 when all of them took it), for the replay. */
+ * the first reader that refused the file (0 when all of them took it) and keeps every
+ * refusal (fuzz_message), for the replay. */
 int fuzz_read_image(const uint8_t *data, size_t size)
 {
 	struct shcap_run_params par;
 	shcap_mesh *m = NULL;
 	shcap_h5 *f = NULL;
 	char *s = NULL;
+	double ca;
 	long v;
-	int st, law = -1;
+	int st, law = -1, taken;
 
-	first_msg[0] = 0;
+	refusals[0] = 0, first_status = 0;
 	if (stdin_from(data, size))
 		return shcap_error(SHCAP_EIO, "cannot put the input on standard input");
-	st = shcap_h5_open("-", &f);
-	if (st) {
-		snprintf(first_msg, sizeof first_msg, "%s", shcap_errmsg());
+	if ((st = shcap_h5_open("-", &f))) {
+		refuse("open", st, shcap_errmsg());
 		return st;
 	}
 	if (!shcap_h5_get_string(f, "/", "history", &s))
@@ -222,29 +261,25 @@ int fuzz_read_image(const uint8_t *data, size_t size)
 	if (!shcap_h5_get_string(f, "/", "shcap_version", &s))
 		free(s);
 	shcap_h5_get_int(f, "/state", "complete", &v);
-	st = shcap_scene_read(f, &par);
-	if (!st)
-		law = par.scene.law;
+	if ((st = shcap_scene_read(f, &par)))
+		refuse("scene", st, shcap_errmsg());
 	else
-		snprintf(first_msg, sizeof first_msg, "%s", shcap_errmsg());
-	{
-		int st2 = shcap_mesh_read(f, &m);
-		if (!st && st2) {
-			st = st2;
-			snprintf(first_msg, sizeof first_msg, "%s", shcap_errmsg());
-		}
-	}
+		law = par.scene.law;
+	if ((st = shcap_mesh_read(f, &m)))
+		refuse("mesh", st, shcap_errmsg());
+	taken = !first_status; /* a mesh with its scene, what a tool takes */
+	ca = law >= 0 ? par.scene.ca : 0; /* par is not set when /scene was refused */
 	if (m) {
-		measure(m, m->x0, NULL, law, st ? 0 : par.scene.ca);
-		read_states(f, m, law, par.scene.ca);
+		measure(m, m->x0, NULL, law, ca);
+		read_states(f, m, law, ca);
 	}
 	read_moments(f);
-	if (!st) /* as the tools do: they copy what their readers took */
+	if (taken) /* as the tools do: they copy what their readers took */
 		copy_groups(f);
 	shcap_mesh_free(m);
 	shcap_h5_close(f);
 	check_closed();
-	return st;
+	return first_status;
 }
 
 void fuzz_init(void)

@@ -4,7 +4,8 @@
 # its report that lies in libhdf5 or in shcap's sources (ASan, UBSan, LeakSanitizer,
 # libFuzzer's out-of-memory and timeout reports all print one):
 #   shcap   the fault is in shcap's code (lib/, cmd/, tests/fuzz/): a bug to fix, and
-#           the input (minimised) goes to tests/fuzz/regress/. Exit status 1.
+#           the input (minimised) goes to tests/fuzz/regress/, with its line in
+#           tests/fuzz/regress/EXPECT (README there). Exit status 1.
 #   hdf5    the fault is inside libhdf5 itself (HDF5 1.10 does not check every size
 #           it decodes from a damaged file); shcap cannot reach it. Moved to DIR/hdf5/
 #           with its report, listed, and not counted as a failure.
