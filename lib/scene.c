@@ -185,9 +185,9 @@ static int read_row(shcap_h5 *f, struct shcap_run_params *par, const struct row 
 	long v;
 	int st;
 
-	if (!shcap_h5_has_attr(f, "/scene", r->a.name)) {
-		if (isnan(r->a.absent))
-			return shcap_error(SHCAP_EFORMAT, "/scene: no attribute %s", r->a.name);
+	/* a required attribute goes to its reader, which tells a missing one from a
+	 * damaged group */
+	if (!isnan(r->a.absent) && !shcap_h5_has_attr(f, "/scene", r->a.name)) {
 		*real_at(par, r) = r->a.absent; /* only reals are optional */
 		return 0;
 	}
