@@ -22,7 +22,9 @@ void shcap_mesh_spec_default(struct shcap_mesh_spec *spec)
 	spec->height = 2;
 	spec->shape = SHCAP_MESH_SPHERE;
 	spec->axes[0] = spec->axes[1] = spec->axes[2] = 1;
+	spec->axis = SHCAP_MESH_AXIS_DEFAULT;
 	spec->reference = SHCAP_MESH_REF_SPHERE;
+	spec->ref_axes[0] = spec->ref_axes[1] = 0;
 }
 
 /* A positive finite number from s up to a character in stop; *end past it. */
@@ -36,43 +38,73 @@ static int positive(const char *s, const char *stop, double *v, const char **end
 	return e != s && !errno && isfinite(*v) && *v > 0 && strchr(stop, *e);
 }
 
+/* n positive numbers separated by commas after the prefix of s (which must match): 1 if
+ * s is exactly that. */
+static int numbers_after(const char *s, const char *prefix, int n, double *a)
+{
+	size_t k = strlen(prefix);
+	const char *p = s + k;
+	int i;
+
+	if (strncmp(s, prefix, k))
+		return 0;
+	for (i = 0; i < n; i++) {
+		if (!positive(p, i < n - 1 ? "," : "", &a[i], &p))
+			return 0;
+		if (i < n - 1)
+			p++;
+	}
+	return 1;
+}
+
 int shcap_mesh_parse_shape(const char *s, struct shcap_mesh_spec *spec)
 {
-	static const char el[] = "ellipsoid:";
 	double a[3];
-	const char *p;
-	int i;
 
 	if (!strcmp(s, "sphere")) {
 		spec->shape = SHCAP_MESH_SPHERE;
-		return 0;
+	} else if (!strcmp(s, "rbc")) {
+		spec->shape = SHCAP_MESH_RBC;
+	} else if (numbers_after(s, "ellipsoid:", 3, a)) {
+		spec->shape = SHCAP_MESH_ELLIPSOID;
+		memcpy(spec->axes, a, sizeof a);
+	} else {
+		/* the first words are those of the two older shapes, which scripts may match */
+		return shcap_error(SHCAP_EINVAL, "expected sphere or ellipsoid:A,B,C with A, B, "
+		                   "C > 0, got '%s'; the third shape is rbc", s);
 	}
-	if (!strncmp(s, el, sizeof el - 1)) {
-		p = s + sizeof el - 1;
-		for (i = 0; i < 3; i++) {
-			if (!positive(p, i < 2 ? "," : "", &a[i], &p))
-				break;
-			if (i < 2)
-				p++;
-		}
-		if (i == 3) {
-			spec->shape = SHCAP_MESH_ELLIPSOID;
-			memcpy(spec->axes, a, sizeof a);
-			return 0;
-		}
-	}
-	return shcap_error(SHCAP_EINVAL,
-	                   "expected sphere or ellipsoid:A,B,C with A, B, C > 0, got '%s'", s);
+	return 0;
+}
+
+static const char axis_name[] = "xyz";
+
+int shcap_mesh_parse_axis(const char *s, struct shcap_mesh_spec *spec)
+{
+	const char *c = s[0] && !s[1] ? strchr(axis_name, s[0]) : NULL;
+
+	if (!c)
+		return shcap_error(SHCAP_EINVAL, "expected x, y or z, got '%s'", s);
+	spec->axis = (int)(c - axis_name);
+	return 0;
 }
 
 int shcap_mesh_parse_reference(const char *s, struct shcap_mesh_spec *spec)
 {
-	if (!strcmp(s, "sphere"))
+	double a[2];
+
+	if (!strcmp(s, "sphere")) {
 		spec->reference = SHCAP_MESH_REF_SPHERE;
-	else if (!strcmp(s, "initial"))
+	} else if (!strcmp(s, "initial")) {
 		spec->reference = SHCAP_MESH_REF_INITIAL;
-	else
-		return shcap_error(SHCAP_EINVAL, "expected sphere or initial, got '%s'", s);
+	} else if (numbers_after(s, "spheroid:", 2, a)) {
+		spec->reference = SHCAP_MESH_REF_SPHEROID;
+		memcpy(spec->ref_axes, a, sizeof a);
+		return 0;
+	} else {
+		return shcap_error(SHCAP_EINVAL, "expected sphere or initial or spheroid:A,C "
+		                   "with A, C > 0, got '%s'", s);
+	}
+	spec->ref_axes[0] = spec->ref_axes[1] = 0;
 	return 0;
 }
 
@@ -89,26 +121,98 @@ static void shortest(char *buf, size_t n, double v)
 	snprintf(buf, n, "%.17g", v);
 }
 
-int shcap_mesh_shape_text(const struct shcap_mesh_spec *spec, char *buf, size_t n)
+/* buf = name, or name:v0,v1,... for n > 0 numbers. */
+static int text_of(char *buf, size_t size, const char *name, const double *v, int n)
 {
-	char a[3][32];
-	int k, i;
+	char num[32];
+	size_t len;
+	int k = snprintf(buf, size, "%s", name), i;
 
-	if (spec->shape == SHCAP_MESH_SPHERE) {
-		k = snprintf(buf, n, "sphere");
-	} else {
-		for (i = 0; i < 3; i++)
-			shortest(a[i], sizeof a[i], spec->axes[i]);
-		k = snprintf(buf, n, "ellipsoid:%s,%s,%s", a[0], a[1], a[2]);
+	for (i = 0; i < n && k >= 0 && (size_t)k < size; i++) {
+		shortest(num, sizeof num, v[i]);
+		len = (size_t)k;
+		k += snprintf(buf + len, size - len, "%c%s", i ? ',' : ':', num);
 	}
-	if (k < 0 || (size_t)k >= n)
-		return shcap_error(SHCAP_EINVAL, "shape text longer than %zu characters", n);
+	if (k < 0 || (size_t)k >= size)
+		return shcap_error(SHCAP_EINVAL, "%s text longer than %zu characters", name, size);
 	return 0;
 }
 
-static const char *reference_text(int ref)
+int shcap_mesh_shape_text(const struct shcap_mesh_spec *spec, char *buf, size_t n)
 {
-	return ref == SHCAP_MESH_REF_INITIAL ? "initial" : "sphere";
+	if (spec->shape == SHCAP_MESH_ELLIPSOID)
+		return text_of(buf, n, "ellipsoid", spec->axes, 3);
+	return text_of(buf, n, spec->shape == SHCAP_MESH_RBC ? "rbc" : "sphere", NULL, 0);
+}
+
+int shcap_mesh_reference_text(const struct shcap_mesh_spec *spec, char *buf, size_t n)
+{
+	if (spec->reference == SHCAP_MESH_REF_SPHEROID)
+		return text_of(buf, n, "spheroid", spec->ref_axes, 2);
+	return text_of(buf, n, spec->reference == SHCAP_MESH_REF_INITIAL ? "initial" : "sphere",
+	               NULL, 0);
+}
+
+int shcap_mesh_axis(const struct shcap_mesh_spec *spec)
+{
+	if (spec->axis != SHCAP_MESH_AXIS_DEFAULT)
+		return spec->axis;
+	return spec->shape == SHCAP_MESH_RBC ? 1 : 2;
+}
+
+/* Volume of the rbc over 2 pi R0^3: int_0^1 rho sqrt(1 - rho^2) (c0 + c1 rho^2 +
+ * c2 rho^4) d rho, with u = 1 - rho^2 a sum of int u^(k+1/2) du. */
+static double rbc_volume_factor(void)
+{
+	return SHCAP_MESH_RBC_C0 / 3 + 2 * SHCAP_MESH_RBC_C1 / 15 + 8 * SHCAP_MESH_RBC_C2 / 105;
+}
+
+double shcap_mesh_rbc_radius(double r)
+{
+	/* 2 pi R0^3 I = (4 pi / 3) r^3 */
+	return r * cbrt(2 / (3 * rbc_volume_factor()));
+}
+
+/* z'/R0 at rho^2 = u. */
+static double rbc_half(double u)
+{
+	return 0.5 * sqrt(1 - u) *
+	       (SHCAP_MESH_RBC_C0 + SHCAP_MESH_RBC_C1 * u + SHCAP_MESH_RBC_C2 * u * u);
+}
+
+double shcap_mesh_rbc_half_thickness(void)
+{
+	/* d/du of [(1 - u) f(u)^2] = 0 with f = c0 + c1 u + c2 u^2, f != 0, is the quadratic
+	 * 5 c2 u^2 + (3 c1 - 4 c2) u + (c0 - 2 c1) = 0; the maximum is at one of its roots
+	 * in [0, 1] or at an end */
+	const double a = 5 * SHCAP_MESH_RBC_C2, b = 3 * SHCAP_MESH_RBC_C1 - 4 * SHCAP_MESH_RBC_C2,
+	             c = SHCAP_MESH_RBC_C0 - 2 * SHCAP_MESH_RBC_C1, d = b * b - 4 * a * c;
+	double h = fmax(rbc_half(0), rbc_half(1)), u;
+	int s;
+
+	for (s = -1; d >= 0 && s <= 1; s += 2) {
+		u = (-b + s * sqrt(d)) / (2 * a);
+		if (u >= 0 && u <= 1)
+			h = fmax(h, rbc_half(u));
+	}
+	return h;
+}
+
+double shcap_mesh_lowest(const struct shcap_mesh_spec *s)
+{
+	double r0;
+
+	switch (s->shape) {
+	case SHCAP_MESH_ELLIPSOID:
+		return s->height - s->axes[1];
+	case SHCAP_MESH_RBC:
+		/* across its axis the rbc reaches R0 (the rim, rho = 1); along it R0 h_max */
+		r0 = shcap_mesh_rbc_radius(s->radius);
+		return s->height - (shcap_mesh_axis(s) == 1 ? r0 * shcap_mesh_rbc_half_thickness()
+		                                             : r0);
+	default:
+		return s->height - s->radius;
+	}
 }
 
 int shcap_mesh_check(const struct shcap_mesh_spec *s)
@@ -128,17 +232,29 @@ int shcap_mesh_check(const struct shcap_mesh_spec *s)
 		return shcap_error(SHCAP_EINVAL, "radius %g is not positive", s->radius);
 	if (!isfinite(s->height))
 		return shcap_error(SHCAP_EINVAL, "height %g is not finite", s->height);
-	if (s->shape != SHCAP_MESH_SPHERE && s->shape != SHCAP_MESH_ELLIPSOID)
+	if (s->shape != SHCAP_MESH_SPHERE && s->shape != SHCAP_MESH_ELLIPSOID &&
+	    s->shape != SHCAP_MESH_RBC)
 		return shcap_error(SHCAP_EINVAL, "unknown shape %d", s->shape);
-	if (s->reference != SHCAP_MESH_REF_SPHERE && s->reference != SHCAP_MESH_REF_INITIAL)
+	if (s->axis != SHCAP_MESH_AXIS_DEFAULT && (s->axis < 0 || s->axis > 2))
+		return shcap_error(SHCAP_EINVAL, "unknown axis %d", s->axis);
+	if (s->reference != SHCAP_MESH_REF_SPHERE && s->reference != SHCAP_MESH_REF_INITIAL &&
+	    s->reference != SHCAP_MESH_REF_SPHEROID)
 		return shcap_error(SHCAP_EINVAL, "unknown reference %d", s->reference);
 	if (s->shape == SHCAP_MESH_ELLIPSOID)
 		for (i = 0; i < 3; i++)
 			if (!(isfinite(s->axes[i]) && s->axes[i] > 0))
 				return shcap_error(SHCAP_EINVAL, "semi-axis %g is not positive",
 				                   s->axes[i]);
+	if (s->reference == SHCAP_MESH_REF_SPHEROID)
+		for (i = 0; i < 2; i++)
+			if (!(isfinite(s->ref_axes[i]) && s->ref_axes[i] > 0))
+				return shcap_error(SHCAP_EINVAL, "reference spheroid semi-axis %g is "
+				                   "not positive", s->ref_axes[i]);
+	if (s->shape == SHCAP_MESH_RBC && s->p < SHCAP_MESH_RBC_PMIN)
+		return shcap_error(SHCAP_EINVAL, "degree %d is below %d, the degree of the rbc "
+		                   "shape", s->p, SHCAP_MESH_RBC_PMIN);
 	/* the wall is y = 0 and the fluid y > 0: the whole capsule must be in the fluid */
-	low = s->height - (s->shape == SHCAP_MESH_SPHERE ? s->radius : s->axes[1]);
+	low = shcap_mesh_lowest(s);
 	if (!(low > 0))
 		return shcap_error(SHCAP_EINVAL, "the capsule cuts the wall y = 0: its lowest "
 		                   "point is at y = %g", low);
@@ -201,31 +317,111 @@ static int gauss(int deg, double *x, double *w)
 	return 0;
 }
 
-/* Coefficients (3 ncoef) of the ellipsoid with semi-axes a centred at (0, H, 0):
- * analysis of its grid values (mesh.h), exact because the shape has degree 1. */
-static int ellipsoid(shcap_sht *sht, const double a[3], double height, double *grid,
-                     double *coef)
+/* A shape in its local frame (mesh.h): semi-axes a (x', y', z'), z' = a[2] cos t for
+ * an ellipsoid, a[2] times the Evans-Fung profile for an rbc; z' put on world axis. */
+struct local_shape {
+	double a[3];
+	int rbc, axis;
+};
+
+/* The local ellipsoid of the world semi-axes w whose pole is on axis k. */
+static struct local_shape ellipsoid_on(const double w[3], int k)
 {
-	const double *ct = shcap_sht_cos_theta(sht), *s = shcap_sht_sin_theta(sht);
+	struct local_shape s = { { w[(k + 1) % 3], w[(k + 2) % 3], w[k] }, 0, k };
+	return s;
+}
+
+/* z'/R0 of the rbc at cos t = ct, sin t = st: the profile of mesh.h. */
+static double rbc_profile(double ct, double st)
+{
+	double s2 = st * st;
+	return 0.5 * ct * (SHCAP_MESH_RBC_C0 + s2 * (SHCAP_MESH_RBC_C1 + s2 * SHCAP_MESH_RBC_C2));
+}
+
+/* Coefficients (3 ncoef) of the shape s centred at (0, H, 0): analysis of its grid
+ * values, exact because the shape has degree 1 (5 for the rbc) and p >= that. */
+static int analyse_shape(shcap_sht *sht, const struct local_shape *s, double height,
+                         double *grid, double *coef)
+{
+	const double *ct = shcap_sht_cos_theta(sht), *st = shcap_sht_sin_theta(sht);
 	int nlat = shcap_sht_nlat(sht), nlon = shcap_sht_nlon(sht), j, k, c;
 	size_t np = shcap_sht_npoints(sht), nc = shcap_sht_ncoef(shcap_sht_degree(sht));
+	double *x1 = grid + ((s->axis + 1) % 3) * np, *x2 = grid + ((s->axis + 2) % 3) * np,
+	       *x3 = grid + s->axis * np;
 
-	for (j = 0; j < nlat; j++)
+	for (j = 0; j < nlat; j++) {
+		double z = s->a[2] * (s->rbc ? rbc_profile(ct[j], st[j]) : ct[j]);
 		for (k = 0; k < nlon; k++) {
 			double f = shcap_sht_phi(sht, k);
 			size_t i = (size_t)j * nlon + k;
-			grid[i] = a[0] * s[j] * cos(f);
-			grid[np + i] = height + a[1] * s[j] * sin(f);
-			grid[2 * np + i] = a[2] * ct[j];
+			x1[i] = s->a[0] * st[j] * cos(f);
+			x2[i] = s->a[1] * st[j] * sin(f);
+			x3[i] = z;
 		}
+	}
+	for (size_t i = 0; i < np; i++)
+		grid[np + i] += height;
 	for (c = 0; c < 3; c++)
 		shcap_sht_analyse(sht, grid + c * np, coef + c * nc);
 	return 0;
 }
 
+/* The initial shape of m (its shape, axes, axis, radius set) in the local frame. */
+static struct local_shape initial_shape(const shcap_mesh *m)
+{
+	struct local_shape s = ellipsoid_on(m->axes, m->axis);
+
+	if (m->shape == SHCAP_MESH_RBC) {
+		double r0 = shcap_mesh_rbc_radius(m->radius);
+		s.a[0] = s.a[1] = s.a[2] = r0;
+		s.rbc = 1;
+	}
+	return s;
+}
+
+/* Half extents of the initial shape along world x, y, z (mesh.h: shcap_mesh.axes). */
+static void extents(const struct shcap_mesh_spec *spec, double *axes)
+{
+	double r0;
+	int k = shcap_mesh_axis(spec);
+
+	if (spec->shape == SHCAP_MESH_ELLIPSOID) {
+		memcpy(axes, spec->axes, 3 * sizeof *axes);
+	} else if (spec->shape == SHCAP_MESH_RBC) {
+		r0 = shcap_mesh_rbc_radius(spec->radius);
+		axes[0] = axes[1] = axes[2] = r0;
+		axes[k] = r0 * shcap_mesh_rbc_half_thickness();
+	} else {
+		axes[0] = axes[1] = axes[2] = spec->radius;
+	}
+}
+
+/* Reference coefficients of m (x0 already built). */
+static int analyse_reference(shcap_sht *sht, shcap_mesh *m, double *grid)
+{
+	double r[3] = { m->radius, m->radius, m->radius };
+	double sph[3] = { m->ref_axes[0], m->ref_axes[0], m->ref_axes[1] };
+	struct local_shape s;
+
+	switch (m->reference) {
+	case SHCAP_MESH_REF_INITIAL:
+		memcpy(m->ref, m->x0, 3 * m->ncoef * sizeof *m->ref);
+		return 0;
+	case SHCAP_MESH_REF_SPHEROID:
+		/* local (A, A, C): semi-axis C on the pole, which is on m->axis */
+		s = ellipsoid_on(sph, 2);
+		s.axis = m->axis;
+		return analyse_shape(sht, &s, m->height, grid, m->ref);
+	default:
+		/* pole along z whatever the axis: the same metric, recognised by sphereop */
+		s = ellipsoid_on(r, 2);
+		return analyse_shape(sht, &s, m->height, grid, m->ref);
+	}
+}
+
 int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out)
 {
-	double sphere[3] = { spec->radius, spec->radius, spec->radius };
+	struct local_shape s;
 	shcap_mesh *m = NULL;
 	shcap_sht *sht = NULL;
 	double *grid = NULL;
@@ -237,8 +433,11 @@ int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out)
 	m->radius = spec->radius;
 	m->height = spec->height;
 	m->shape = spec->shape;
+	m->axis = shcap_mesh_axis(spec);
 	m->reference = spec->reference;
-	memcpy(m->axes, spec->shape == SHCAP_MESH_SPHERE ? sphere : spec->axes, sizeof m->axes);
+	memcpy(m->ref_axes, spec->ref_axes, sizeof m->ref_axes);
+	extents(spec, m->axes);
+	s = initial_shape(m);
 	if (!(sht = shcap_sht_alloc(m->p))) {
 		st = SHCAP_ENOMEM;
 		goto done;
@@ -250,12 +449,9 @@ int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out)
 	memcpy(m->cos_theta, shcap_sht_cos_theta(sht), m->nlat * sizeof *m->cos_theta);
 	memcpy(m->weights, shcap_sht_weights(sht), m->nlat * sizeof *m->weights);
 	if ((st = gauss(m->q, m->cos_theta_fine, m->weights_fine)) ||
-	    (st = ellipsoid(sht, m->axes, m->height, grid, m->x0)))
+	    (st = analyse_shape(sht, &s, m->height, grid, m->x0)))
 		goto done;
-	if (m->reference == SHCAP_MESH_REF_INITIAL)
-		memcpy(m->ref, m->x0, 3 * m->ncoef * sizeof *m->ref);
-	else
-		st = ellipsoid(sht, sphere, m->height, grid, m->ref);
+	st = analyse_reference(sht, m, grid);
 done:
 	free(grid);
 	shcap_sht_free(sht);
@@ -275,7 +471,9 @@ static int spec_of(const shcap_mesh *m, struct shcap_mesh_spec *s)
 	s->height = m->height;
 	s->shape = m->shape;
 	memcpy(s->axes, m->axes, sizeof s->axes);
+	s->axis = m->axis;
 	s->reference = m->reference;
+	memcpy(s->ref_axes, m->ref_axes, sizeof s->ref_axes);
 	return 0;
 }
 
@@ -283,11 +481,12 @@ int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f)
 {
 	struct shcap_mesh_spec spec;
 	size_t d2[2] = { 3, m->ncoef }, dl = m->nlat, dlf = m->nlat_fine;
-	char shape[128];
+	char shape[128], ref[128], axis[2] = { axis_name[m->axis], 0 };
 	int st;
 
 	spec_of(m, &spec);
 	if ((st = shcap_mesh_shape_text(&spec, shape, sizeof shape)) ||
+	    (st = shcap_mesh_reference_text(&spec, ref, sizeof ref)) ||
 	    (st = shcap_h5_mkgroup(f, "/mesh")) ||
 	    (st = shcap_h5_set_int(f, "/mesh", "degree", m->p, NULL)) ||
 	    (st = shcap_h5_set_int(f, "/mesh", "upsample", m->u, NULL)) ||
@@ -300,8 +499,8 @@ int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f)
 	    (st = shcap_h5_set_double(f, "/mesh", "radius", m->radius, SHCAP_U_LENGTH)) ||
 	    (st = shcap_h5_set_double(f, "/mesh", "height", m->height, SHCAP_U_LENGTH)) ||
 	    (st = shcap_h5_set_string(f, "/mesh", "shape", shape)) ||
-	    (st = shcap_h5_set_string(f, "/mesh", "reference_shape",
-	                              reference_text(m->reference))) ||
+	    (st = shcap_h5_set_string(f, "/mesh", "axis", axis)) ||
+	    (st = shcap_h5_set_string(f, "/mesh", "reference_shape", ref)) ||
 	    (st = shcap_h5_set_string(f, "/mesh", "basis", BASIS)) ||
 	    (st = shcap_h5_write_doubles(f, "/mesh/position", 2, d2, m->x0, SHCAP_U_LENGTH)) ||
 	    (st = shcap_h5_write_doubles(f, "/mesh/reference", 2, d2, m->ref, SHCAP_U_LENGTH)) ||
@@ -401,11 +600,26 @@ static int above_wall(const shcap_mesh *m)
 	return st;
 }
 
+/* The text attribute name of /mesh, parsed into spec by parse; a refusal names it. */
+static int text_attr(shcap_h5 *f, const char *name,
+                     int (*parse)(const char *, struct shcap_mesh_spec *),
+                     struct shcap_mesh_spec *spec)
+{
+	char *text = NULL, msg[300];
+	int st = shcap_h5_get_string(f, "/mesh", name, &text);
+
+	if (!st && parse(text, spec)) {
+		snprintf(msg, sizeof msg, "%s", shcap_errmsg());
+		st = shcap_error(SHCAP_EFORMAT, "/mesh attribute %s: %s", name, msg);
+	}
+	free(text);
+	return st;
+}
+
 int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 {
 	struct shcap_mesh_spec spec;
 	shcap_mesh *m = NULL;
-	char *shape = NULL, *ref = NULL;
 	int p, u, q, nlat, nlon, nlatf, nlonf, nc, st;
 	size_t d2[2], dl, dlf;
 
@@ -434,14 +648,14 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 		                 spec.radius, spec.height);
 		goto done;
 	}
-	if ((st = shcap_h5_get_string(f, "/mesh", "shape", &shape)) ||
-	    (st = shcap_h5_get_string(f, "/mesh", "reference_shape", &ref)))
+	if ((st = text_attr(f, "shape", shcap_mesh_parse_shape, &spec)) ||
+	    (st = text_attr(f, "reference_shape", shcap_mesh_parse_reference, &spec)))
 		goto done;
-	if (shcap_mesh_parse_shape(shape, &spec) || shcap_mesh_parse_reference(ref, &spec)) {
-		st = shcap_error(SHCAP_EFORMAT, "/mesh: shape '%s' or reference_shape '%s' not "
-		                 "understood", shape, ref);
+	/* files older than the axis have every pole along z */
+	spec.axis = 2;
+	if (shcap_h5_has_attr(f, "/mesh", "axis") &&
+	    (st = text_attr(f, "axis", shcap_mesh_parse_axis, &spec)))
 		goto done;
-	}
 	/* what shcap-mesh refuses to build, no reader takes: a capsule through the wall */
 	spec.p = p, spec.u = u;
 	if (shcap_mesh_check(&spec)) {
@@ -455,11 +669,10 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 	m->radius = spec.radius;
 	m->height = spec.height;
 	m->shape = spec.shape;
+	m->axis = spec.axis;
 	m->reference = spec.reference;
-	if (spec.shape == SHCAP_MESH_SPHERE)
-		m->axes[0] = m->axes[1] = m->axes[2] = spec.radius;
-	else
-		memcpy(m->axes, spec.axes, sizeof m->axes);
+	memcpy(m->ref_axes, spec.ref_axes, sizeof m->ref_axes);
+	extents(&spec, m->axes);
 	d2[0] = 3, d2[1] = m->ncoef, dl = m->nlat, dlf = m->nlat_fine;
 	if ((st = read_doubles(f, "/mesh/position", 2, d2, m->x0, 3 * m->ncoef)) ||
 	    (st = read_doubles(f, "/mesh/reference", 2, d2, m->ref, 3 * m->ncoef)) ||
@@ -472,8 +685,6 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 	    (st = above_wall(m)))
 		goto done;
 done:
-	free(shape);
-	free(ref);
 	if (st) {
 		shcap_mesh_free(m);
 		return st;

@@ -4,13 +4,31 @@
  * arrays are component-major, 3 x (p+1)^2 doubles: all x coefficients, then y, then z,
  * each in shcap_sht_index(n, m) order (sht.h). (t, f) label material points: the point
  * (t, f) of the initial shape is the point (t, f) of the reference shape.
- * Shapes, centred at (0, H, 0), parameter pole along +z, units a:
- *   sphere of radius r:        x = (r sin t cos f, H + r sin t sin f, r cos t);
- *   ellipsoid:A,B,C:           x = (A sin t cos f, H + B sin t sin f, C cos t),
- *                              semi-axes A, B, C along x, y, z, not scaled by r.
- * The reference (stress-free) shape is the sphere of radius r about the same centre,
- * or with SHCAP_MESH_REF_INITIAL the initial shape itself. Coefficients are obtained by
- * analysing grid values with lib/sht, which is exact for these degree-1 shapes. */
+ *
+ * Every shape is written in a local frame (x', y', z') whose z' is the parameter pole
+ * (and the symmetry axis of the rbc and of the reference spheroid), then carried to the
+ * world by the cyclic permutation that puts z' on the chosen axis k (x' on k+1, y' on
+ * k+2, mod 3): a proper rotation, so every shape keeps the orientation of the unit
+ * sphere (positive volume, x_t x x_f outward, as membrane.h and moments.h assume).
+ * The centre is then moved to (0, H, 0). Local shapes, units a:
+ *   sphere of radius r:   (r sin t cos f, r sin t sin f, r cos t);
+ *   ellipsoid:A,B,C:      semi-axes A, B, C along world x, y, z, not scaled by r;
+ *   rbc (Evans & Fung 1972, Microvasc. Res. 4, 335):
+ *       (R0 sin t cos f, R0 sin t sin f, (R0/2) cos t (c0 + c1 sin^2 t + c2 sin^4 t)),
+ *       i.e. z' = ±(R0/2) sqrt(1 - rho^2) (c0 + c1 rho^2 + c2 rho^4), rho = r'/R0, a
+ *       polynomial of degree 5 in cos t: exact for p >= 5. R0 makes its volume that of
+ *       the sphere of radius r (shcap_mesh_rbc_radius).
+ * The axis k defaults to y for the rbc (the disk lies flat on the wall) and z otherwise
+ * (the layout of files written before the axis existed).
+ * The reference (stress-free) shape about the same centre is
+ *   sphere:          the sphere of radius r, pole along z whatever the axis (a rotation
+ *                    leaves its metric in the labels, all the membrane sees, unchanged,
+ *                    and lib/sphereop recognises this sphere);
+ *   initial:         the initial shape itself;
+ *   spheroid:A,C:    (A sin t cos f, A sin t sin f, C cos t) in the local frame: semi-axis
+ *                    A across the axis, C along it, pole on it, not scaled by r.
+ * Coefficients are obtained by analysing grid values with lib/sht, which is exact for
+ * these shapes of degree 1 (and 5 for the rbc). */
 #ifndef SHCAP_MESH_H
 #define SHCAP_MESH_H
 
@@ -21,16 +39,26 @@
 #define SHCAP_MESH_PMAX 128   /* largest surface degree p */
 #define SHCAP_MESH_UMAX 8     /* largest upsampling factor u; also u p <= SHCAP_SHT_PMAX */
 
-enum shcap_mesh_shape { SHCAP_MESH_SPHERE, SHCAP_MESH_ELLIPSOID };
-enum shcap_mesh_ref { SHCAP_MESH_REF_SPHERE, SHCAP_MESH_REF_INITIAL };
+/* Evans-Fung coefficients of the red-cell profile (mesh.h above). */
+#define SHCAP_MESH_RBC_C0 0.2072
+#define SHCAP_MESH_RBC_C1 2.0026
+#define SHCAP_MESH_RBC_C2 (-1.1228)
+#define SHCAP_MESH_RBC_PMIN 5 /* the rbc's degree in cos t: lower p would truncate it */
 
-/* What to build; shcap_mesh_spec_default() gives p 16, u 2, r 1, H 2, sphere. */
+enum shcap_mesh_shape { SHCAP_MESH_SPHERE, SHCAP_MESH_ELLIPSOID, SHCAP_MESH_RBC };
+enum shcap_mesh_ref { SHCAP_MESH_REF_SPHERE, SHCAP_MESH_REF_INITIAL, SHCAP_MESH_REF_SPHEROID };
+#define SHCAP_MESH_AXIS_DEFAULT (-1) /* y for the rbc, z for the other shapes */
+
+/* What to build; shcap_mesh_spec_default() gives p 16, u 2, r 1, H 2, sphere, axis
+ * default, reference sphere. */
 struct shcap_mesh_spec {
 	int p, u;              /* degree, upsampling factor */
 	double radius, height; /* reference sphere radius r, centre height H (units a) */
 	int shape;             /* enum shcap_mesh_shape */
 	double axes[3];        /* ellipsoid semi-axes A, B, C (units a) */
+	int axis;              /* pole and symmetry axis 0 x, 1 y, 2 z, or _AXIS_DEFAULT */
 	int reference;         /* enum shcap_mesh_ref */
+	double ref_axes[2];    /* reference spheroid: A across the axis, C along it (units a) */
 };
 
 typedef struct shcap_mesh {
@@ -40,8 +68,11 @@ typedef struct shcap_mesh {
 	size_t ncoef;           /* (p+1)^2 coefficients per component */
 	double radius, height;  /* r and H (units a) */
 	int shape;              /* enum shcap_mesh_shape */
-	double axes[3];         /* semi-axes of the initial shape; (r, r, r) for a sphere */
+	double axes[3];         /* half extents of the initial shape along x, y, z: (r, r, r)
+	                           for a sphere, R0 across and R0 h_max along an rbc's axis */
+	int axis;               /* pole and symmetry axis, 0 x, 1 y, 2 z (never the default) */
 	int reference;          /* enum shcap_mesh_ref */
+	double ref_axes[2];     /* reference spheroid A, C; 0 for the other references */
 	double *ref;            /* 3 ncoef: reference shape coefficients */
 	double *x0;             /* 3 ncoef: initial position coefficients */
 	double *cos_theta, *weights;           /* nlat: grid nodes cos t_j and Gauss weights */
@@ -49,15 +80,32 @@ typedef struct shcap_mesh {
 } shcap_mesh;
 
 void shcap_mesh_spec_default(struct shcap_mesh_spec *spec);
-/* Parse "sphere" or "ellipsoid:A,B,C" into spec->shape and spec->axes (A, B, C > 0). */
+/* Parse "sphere", "ellipsoid:A,B,C" (A, B, C > 0) or "rbc" into spec->shape and
+ * spec->axes. */
 int shcap_mesh_parse_shape(const char *s, struct shcap_mesh_spec *spec);
-/* Parse "sphere" or "initial" into spec->reference. */
+/* Parse "x", "y" or "z" into spec->axis. */
+int shcap_mesh_parse_axis(const char *s, struct shcap_mesh_spec *spec);
+/* Parse "sphere", "initial" or "spheroid:A,C" (A, C > 0) into spec->reference and
+ * spec->ref_axes. */
 int shcap_mesh_parse_reference(const char *s, struct shcap_mesh_spec *spec);
-/* Text of a shape as written to the file: "sphere" or "ellipsoid:A,B,C", each number
- * in the fewest digits that read back exactly. */
+/* Text of a shape as written to the file: "sphere", "ellipsoid:A,B,C" or "rbc", each
+ * number in the fewest digits that read back exactly. */
 int shcap_mesh_shape_text(const struct shcap_mesh_spec *spec, char *buf, size_t n);
-/* Check a spec: SHCAP_EINVAL naming the first bad parameter (degree out of range, a
- * non-positive size, a capsule whose lowest point y = H - B (or H - r) is <= 0). */
+/* Text of a reference as written to the file: "sphere", "initial" or "spheroid:A,C". */
+int shcap_mesh_reference_text(const struct shcap_mesh_spec *spec, char *buf, size_t n);
+/* The axis spec->axis stands for (the shape's default resolved): 0, 1 or 2. */
+int shcap_mesh_axis(const struct shcap_mesh_spec *spec);
+/* R0 of the rbc whose volume is that of the sphere of radius r: closed form,
+ * V = 2 pi R0^3 (c0/3 + 2 c1/15 + 8 c2/105). */
+double shcap_mesh_rbc_radius(double r);
+/* Largest half thickness of the rbc, max over rho of z'/R0 (about 0.328). */
+double shcap_mesh_rbc_half_thickness(void);
+/* Lowest y of the initial shape of a checked spec: H - r, H - B, or for the rbc
+ * H - R0 h_max with its axis along y and H - R0 otherwise. */
+double shcap_mesh_lowest(const struct shcap_mesh_spec *spec);
+/* Check a spec: SHCAP_EINVAL naming the first bad parameter (degree out of range, an
+ * rbc below degree 5, a non-positive size, an unknown axis, a capsule whose lowest point
+ * is at y <= 0). */
 int shcap_mesh_check(const struct shcap_mesh_spec *spec);
 
 /* Build the mesh described by spec; *out freed with shcap_mesh_free. */
@@ -65,8 +113,9 @@ int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out);
 /* Write group /mesh of f (creating it, or overwriting what it holds). */
 int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f);
 /* Read and validate group /mesh of f: degree and factor in range, every size and
- * dataset shape consistent with the degree, grid nodes those of lib/sht, values
- * finite. SHCAP_EFORMAT with the first problem found. */
+ * dataset shape consistent with the degree, shape, axis and reference_shape known (an
+ * absent axis is z, as in files older than it), grid nodes those of lib/sht, values
+ * finite, the surface above the wall. SHCAP_EFORMAT with the first problem found. */
 int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out);
 void shcap_mesh_free(shcap_mesh *m);
 
