@@ -1,7 +1,8 @@
 #!/bin/sh
 # shcap-mesh: writing a file and writing standard output give the same datasets; the
-# file has exactly the layout shcap(5) documents; --help agrees with the SYNOPSIS of
-# shcap-mesh(1); every manual page under man/ is mandoc-lint clean. TAP on stdout.
+# file has exactly the layout shcap(5) documents; the red cell is written, read back and
+# stepped, its bad uses refused; --help agrees with the SYNOPSIS of shcap-mesh(1); every
+# manual page under man/ is mandoc-lint clean. TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -74,6 +75,58 @@ if h5ls e.h5/mesh/position | grep -q '{3, 81}' &&
    h5ls e.h5/mesh/cos_theta_fine | grep -q '{25}'; then
 	ok "-p 8 -u 3: position 3x81, fine grid of 25 latitudes"
 else nok "-p 8 -u 3: position 3x81, fine grid of 25 latitudes"; fi
+
+# the red cell: recorded as given, read back by shcap-moments with the volume of the
+# sphere of radius 1 (exact: q = 2p) and the Evans-Fung area, 1.340298 times the
+# sphere's (t-mesh's GSL quadrature; the spectral area at q = 16 is within 1e-7 of it)
+"$mesh" -q -p 8 --shape rbc -o rbc.h5
+"$mesh" -q -p 8 --shape rbc --axis z --reference spheroid:1.2,0.7 --height 3 -o rbcz.h5
+if [ "$(attr rbc.h5 /mesh/shape)" = rbc ] && [ "$(attr rbc.h5 /mesh/axis)" = y ] &&
+   [ "$(attr rbc.h5 /mesh/reference_shape)" = sphere ]; then
+	ok "rbc: shape rbc, axis y (the default), reference_shape sphere recorded"
+else nok "rbc: shape rbc, axis y (the default), reference_shape sphere recorded" \
+	"$(attr rbc.h5 /mesh/shape) $(attr rbc.h5 /mesh/axis) $(attr rbc.h5 /mesh/reference_shape)"
+fi
+if [ "$(attr rbcz.h5 /mesh/axis)" = z ] &&
+   [ "$(attr rbcz.h5 /mesh/reference_shape)" = spheroid:1.2,0.7 ]; then
+	ok "rbc --axis z --reference spheroid:1.2,0.7: axis and reference_shape recorded"
+else nok "rbc --axis z --reference spheroid:1.2,0.7: axis and reference_shape recorded" \
+	"$(attr rbcz.h5 /mesh/axis) $(attr rbcz.h5 /mesh/reference_shape)"; fi
+for f in rbc rbcz; do
+	if "$moments" -q --tsv "$f.h5" > "$f.tsv" 2>err.txt &&
+	   near "$(tsv_col $f.tsv volume)" 4.18879020479 1e-10 &&
+	   near "$(tsv_col $f.tsv area)" 16.842679 1e-6; then
+		ok "$f.h5 reads back: volume 4 pi/3, area 16.842679 (Evans-Fung)"
+	else nok "$f.h5 reads back: volume 4 pi/3, area 16.842679 (Evans-Fung)" \
+		"$(cat err.txt log 2>/dev/null)"; fi
+done
+usage_error shcap-mesh "--axis: expected x, y or z, got 'w'" --shape rbc --axis w
+usage_error shcap-mesh "--reference: expected sphere or initial or spheroid:A,C with A, C > 0, got 'spheroid:0,1'" \
+	--reference spheroid:0,1
+usage_error shcap-mesh "cuts the wall y = 0: its lowest point is at y = -0.054" \
+	--shape rbc --height 0.4
+usage_error shcap-mesh "cuts the wall y = 0: its lowest point is at y = -0.38" \
+	--shape rbc --axis x --height 1
+usage_error shcap-mesh "degree 4 is below 5" --shape rbc -p 4
+
+# a few steps of an rbc: the default imex4 with the sphere reference; the stress-free
+# biconcave reference is refused by imex (its operator is the sphere's) but steps
+# explicitly
+if "$step" -q --threads 1 --ca 0.1 --t-end 0.05 -o run.h5 rbc.h5 2>err.txt &&
+   [ "$(attr run.h5 /scene/method)" = imex4 ] && [ "$(states run.h5)" -eq 2 ] &&
+   [ "$(attr run.h5 /run/status)" = complete ]; then
+	ok "rbc, reference sphere: imex4 steps to t = 0.05"
+else nok "rbc, reference sphere: imex4 steps to t = 0.05" "$(cat err.txt)" \
+	"$(attr run.h5 /run/status)"; fi
+"$mesh" -q -p 8 --shape rbc --reference initial -o rbci.h5
+if exits_with 1 "the implicit method needs a spherical reference shape" \
+	"$step" -q --threads 1 --ca 0.1 --t-end 0.05 -o runi.h5 rbci.h5; then
+	ok "rbc, reference initial: imex refuses it, naming the reference"
+else nok "rbc, reference initial: imex refuses it, naming the reference" "$(cat log)"; fi
+if "$step" -q --threads 1 --ca 0.1 --t-end 0.01 --method rkf45 -o runr.h5 rbci.h5 \
+	2>err.txt && [ "$(attr runr.h5 /run/status)" = complete ]; then
+	ok "rbc, reference initial: rkf45 steps to t = 0.01"
+else nok "rbc, reference initial: rkf45 steps to t = 0.01" "$(cat err.txt)"; fi
 
 # messages: a summary line without -q, silence with it
 "$mesh" -p 4 -o v.h5 2>err.txt

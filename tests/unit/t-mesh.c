@@ -183,6 +183,20 @@ static void test_ellipsoid(void)
 	ok(!memcmp(m->x0, m->ref, 3 * m->ncoef * sizeof *m->x0),
 	   "reference initial: reference = initial ellipsoid");
 	shcap_mesh_free(m);
+
+	/* the pole on x: the same ellipsoid, labelled from x (local y', z' on z, x) */
+	s.reference = SHCAP_MESH_REF_SPHERE;
+	shcap_mesh_parse_axis("x", &s);
+	if (shcap_mesh_build(&s, &m)) {
+		ok(0, "build: %s", shcap_errmsg());
+		return;
+	}
+	{
+		double local[3] = { a[1], a[2], a[0] };
+		check_local(m, m->x0, local, 0, 3, "ellipsoid 1.25,0.8,1.1, axis x");
+		check_ellipsoid(m, m->ref, r, 3, "axis x: its reference sphere, pole still on z");
+	}
+	shcap_mesh_free(m);
 }
 
 /* The spec a mesh was built from. */
