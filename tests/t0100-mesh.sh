@@ -77,8 +77,8 @@ if h5ls e.h5/mesh/position | grep -q '{3, 81}' &&
 else nok "-p 8 -u 3: position 3x81, fine grid of 25 latitudes"; fi
 
 # the red cell: recorded as given, read back by shcap-moments with the volume of the
-# sphere of radius 1 (exact: q = 2p) and the Evans-Fung area, 1.340298 times the
-# sphere's (t-mesh's GSL quadrature; the spectral area at q = 16 is within 1e-7 of it)
+# sphere of radius 1 (exact: q = 2p) and the Evans-Fung area 16.8426846 (t-mesh's GSL
+# quadrature of the formula; the spectral area at p = 8, q = 16 is 5.5e-6 below it)
 "$mesh" -q -p 8 --shape rbc -o rbc.h5
 "$mesh" -q -p 8 --shape rbc --axis z --reference spheroid:1.2,0.7 --height 3 -o rbcz.h5
 if [ "$(attr rbc.h5 /mesh/shape)" = rbc ] && [ "$(attr rbc.h5 /mesh/axis)" = y ] &&
@@ -95,9 +95,9 @@ else nok "rbc --axis z --reference spheroid:1.2,0.7: axis and reference_shape re
 for f in rbc rbcz; do
 	if "$moments" -q --tsv "$f.h5" > "$f.tsv" 2>err.txt &&
 	   near "$(tsv_col $f.tsv volume)" 4.18879020479 1e-10 &&
-	   near "$(tsv_col $f.tsv area)" 16.842679 1e-6; then
-		ok "$f.h5 reads back: volume 4 pi/3, area 16.842679 (Evans-Fung)"
-	else nok "$f.h5 reads back: volume 4 pi/3, area 16.842679 (Evans-Fung)" \
+	   near "$(tsv_col $f.tsv area)" 16.8426846 2e-5; then
+		ok "$f.h5 reads back: volume 4 pi/3, area 16.84268 (Evans-Fung)"
+	else nok "$f.h5 reads back: volume 4 pi/3, area 16.84268 (Evans-Fung)" \
 		"$(cat err.txt log 2>/dev/null)"; fi
 done
 usage_error shcap-mesh "--axis: expected x, y or z, got 'w'" --shape rbc --axis w
