@@ -21,7 +21,7 @@
 #include "tool.h"
 
 static const char usage[] =
-	"usage: shcap-step [-hqV] --ca CA [--omega W] [--no-wall]\n"
+	"usage: shcap-step [-hqV] [--ca CA] [--omega W] [--flow shear|none] [--no-wall]\n"
 	"                  [--law neo-hookean|skalak] [--skalak-c C]\n"
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
@@ -32,9 +32,11 @@ static const char help[] =
 	"Step the capsule of a mesh file (or standard input) through an oscillating shear\n"
 	"flow gamma(t) = cos(W t) above a plane wall at y = 0 and write its states.\n"
 	"Units: length a, time 1/gamma_max, tension Gs; Ca = mu gamma_max a / Gs.\n"
+	"With --flow none the capsule relaxes without flow, time in units mu a / Gs.\n"
 	"\n"
-	"      --ca=CA              capillary number, > 0 (required)\n"
+	"      --ca=CA              capillary number, > 0 (required in shear)\n"
 	"      --omega=W            shear frequency omega/gamma_max, >= 0 (default 0: steady)\n"
+	"      --flow=FLOW          shear (default) or none: relaxation, no --ca, --omega\n"
 	"      --no-wall            unbounded flow: no wall, no image terms\n"
 	"      --law=LAW            neo-hookean (default) or skalak\n"
 	"      --skalak-c=C         Skalak area-dilation parameter (default 1)\n"
@@ -56,7 +58,7 @@ static const char help[] =
 	"  -V, --version            print the version and exit\n";
 
 enum {
-	OPT_CA = 256, OPT_OMEGA, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_T_END, OPT_PERIODS,
+	OPT_CA = 256, OPT_OMEGA, OPT_FLOW, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_T_END, OPT_PERIODS,
 	OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME, OPT_DRIFT, OPT_TOP,
 	OPT_QUAD_TOL
 };
@@ -66,6 +68,7 @@ static const struct option longopts[] = {
 	{ "omega", required_argument, NULL, OPT_OMEGA },
 	{ "no-wall", no_argument, NULL, OPT_NO_WALL },
 	{ "law", required_argument, NULL, OPT_LAW },
+	{ "flow", required_argument, NULL, OPT_FLOW },
 	{ "skalak-c", required_argument, NULL, OPT_SKALAK_C },
 	{ "t-end", required_argument, NULL, OPT_T_END },
 	{ "periods", required_argument, NULL, OPT_PERIODS },
@@ -93,7 +96,14 @@ struct options {
 
 static void parse_choice(int c, struct options *o)
 {
-	if (c == OPT_LAW) {
+	if (c == OPT_FLOW) {
+		if (!strcmp(optarg, "shear"))
+			o->par.scene.flow = SHCAP_FLOW_SHEAR;
+		else if (!strcmp(optarg, "none"))
+			o->par.scene.flow = SHCAP_FLOW_NONE;
+		else
+			tool_usage("--flow: expected shear or none, got '%s'", optarg);
+	} else if (c == OPT_LAW) {
 		if (!strcmp(optarg, "neo-hookean"))
 			o->par.scene.law = SHCAP_LAW_NEOHOOKEAN;
 		else if (!strcmp(optarg, "skalak"))
@@ -112,6 +122,13 @@ static void finish_options(struct options *o)
 	struct shcap_run_params *p = &o->par;
 	double T = p->scene.omega > 0 ? 2 * M_PI / p->scene.omega : 0;
 
+	if (p->scene.flow == SHCAP_FLOW_NONE) {
+		/* relaxation: the velocity scale is Gs/mu, so Ca is 1 and time is in mu a/Gs */
+		if (p->scene.ca > 0 || p->scene.omega > 0 || o->periods > 0)
+			tool_usage("--flow none has no shear: no --ca, --omega or --periods (time "
+			           "is in units mu a/Gs)");
+		p->scene.ca = 1;
+	}
 	if (!(p->scene.ca > 0))
 		tool_usage("--ca is required");
 	if (o->periods > 0 && T == 0)
@@ -158,7 +175,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_CA: scene_number("ca", &p->scene.ca); break;
 		case OPT_OMEGA: scene_number("omega", &p->scene.omega); break;
 		case OPT_NO_WALL: p->scene.wall = 0; break;
-		case OPT_LAW: case OPT_METHOD: parse_choice(c, o); break;
+		case OPT_LAW: case OPT_METHOD: case OPT_FLOW: parse_choice(c, o); break;
 		case OPT_SKALAK_C: scene_number("skalak_c", &p->scene.skalak_c); break;
 		case OPT_T_END: scene_number("t_end", &p->t_end); break;
 		case OPT_PERIODS: tool_parse_double("--periods", optarg, 1e-6, 1e6, &o->periods); break;

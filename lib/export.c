@@ -333,6 +333,7 @@ static void print_exact(FILE *out, double v)
 struct exported {
 	size_t state;
 	double t, gamma;
+	const char *time_units, *velocity_units; /* of the scene (shcap_scene_units) */
 };
 
 static void xml_escaped(FILE *out, const char *s)
@@ -481,7 +482,7 @@ static int write_state(shcap_h5 *out, const char *g, const shcap_export *e,
 	}
 	W("position", 2, d3, fl->position, SHCAP_U_LENGTH);
 	if (fl->velocity)
-		W("velocity", 2, d3, fl->velocity, SHCAP_U_VELOCITY);
+		W("velocity", 2, d3, fl->velocity, ex->velocity_units);
 	W("load", 2, d3, fl->load, SHCAP_U_LOAD);
 	W("load_normal", 1, d1, fl->load_normal, SHCAP_U_LOAD);
 	W("tension", 2, d6, fl->tension, SHCAP_U_TENSION);
@@ -489,7 +490,7 @@ static int write_state(shcap_h5 *out, const char *g, const shcap_export *e,
 	W("tension_min", 1, d1, fl->tension_min, SHCAP_U_TENSION);
 #undef W
 	if (!st)
-		st = shcap_h5_set_double(out, g, "t", ex->t, SHCAP_U_TIME);
+		st = shcap_h5_set_double(out, g, "t", ex->t, ex->time_units);
 	if (!st)
 		st = shcap_h5_set_double(out, g, "gamma", ex->gamma, SHCAP_U_NONE);
 	if (!st)
@@ -544,9 +545,9 @@ static int write_flow(shcap_h5 *out, const struct shcap_export_input *in,
 					v[m + 1] = v[m + 2] = 0;
 				}
 		snprintf(path, sizeof path, "/shear/%06zu/velocity", ex[i].state);
-		st = shcap_h5_write_doubles(out, path, 4, d4, v, SHCAP_U_VELOCITY);
+		st = shcap_h5_write_doubles(out, path, 4, d4, v, ex[i].velocity_units);
 		if (!st)
-			st = shcap_h5_set_double(out, path, "t", ex[i].t, SHCAP_U_TIME);
+			st = shcap_h5_set_double(out, path, "t", ex[i].t, ex[i].time_units);
 	}
 	free(v);
 	return st;
@@ -601,6 +602,8 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 		                           in->has_u ? u : NULL, NULL)))
 			goto done;
 		ex[k].gamma = shcap_scene_shear(&in->par.scene, ex[k].t);
+		ex[k].time_units = shcap_scene_units(&in->par.scene, SHCAP_U_TIME);
+		ex[k].velocity_units = shcap_scene_units(&in->par.scene, SHCAP_U_VELOCITY);
 		if ((st = shcap_export_eval(e, x, in->has_u ? u : NULL, &fl))) {
 			st = shcap_error(st, "state %zu (t = %g): %s", ex[k].state, ex[k].t,
 			                 shcap_errmsg());

@@ -536,6 +536,22 @@ static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 	return 0;
 }
 
+/* A relaxation run (/scene@flow none) has no shear to lag behind nor to migrate in. */
+static int refuse_relaxation(shcap_h5 *f)
+{
+	char *flow = NULL;
+	int st = 0;
+
+	if (!shcap_h5_has(f, "/scene") || !shcap_h5_has_attr(f, "/scene", "flow"))
+		return 0;
+	if (!(st = shcap_h5_get_string(f, "/scene", "flow", &flow)) && strcmp(flow, "shear"))
+		st = shcap_error(SHCAP_EFORMAT, "/scene@flow is '%s': a run without shear has no "
+		                 "peaks, phase lag or migration to analyse (its D^(t) is in "
+		                 "/moments)", flow);
+	free(flow);
+	return st;
+}
+
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
 {
 	int st;
@@ -543,6 +559,8 @@ int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
 	memset(in, 0, sizeof *in);
 	if (!shcap_h5_has(f, "/moments"))
 		return shcap_error(SHCAP_EFORMAT, "no group /moments (run shcap-moments first)");
+	if ((st = refuse_relaxation(f)))
+		return st;
 	in->omega = attr_or_nan(f, "/moments", "/scene", "omega");
 	in->ca = attr_or_nan(f, "/moments", "/scene", "ca");
 	in->height = attr_or_nan(f, "/scene", "/mesh", "height");

@@ -670,6 +670,18 @@ int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
 }
 
 /* /moments/NAME for each available quantity, gathered from res into buf (9 nt). */
+/* The units of a quantity in the source's scene: without flow, times and velocities
+ * are in mu a/Gs and Gs/mu, and Delta N, not normalised by a shear rate, in Gs/a. */
+static const char *units_of(const struct shcap_moments_source *src,
+                            const struct shcap_moments_quantity *q)
+{
+	if (!src->has_scene)
+		return q->units;
+	if (src->par.scene.flow == SHCAP_FLOW_NONE && !strcmp(q->name, "dN"))
+		return "Gs/a";
+	return shcap_scene_units(&src->par.scene, q->units);
+}
+
 static int write_quantities(const struct shcap_moments_source *src,
                             const struct shcap_moments *res, double *buf, shcap_h5 *out)
 {
@@ -686,7 +698,7 @@ static int write_quantities(const struct shcap_moments_source *src,
 			       q->ncomp * sizeof(double));
 		snprintf(path, sizeof path, "/moments/%s", q->name);
 		st = shcap_h5_write_doubles(out, path, q->ncomp == 1 ? 1 : q->ncomp == 3 ? 2 : 3,
-		                            dims, buf, q->units);
+		                            dims, buf, units_of(src, q));
 		if (!st)
 			st = shcap_h5_set_string(out, path, "definition", q->definition);
 	}

@@ -51,11 +51,13 @@ static const char *quad_text(const struct shcap_run_report *r, char *buf, size_t
 	return buf;
 }
 
-static int write_record(shcap_h5 *f, const struct shcap_run_report *r, const char *status)
+static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
+                        const struct shcap_run_report *r, const char *status)
 {
 	char used[128];
 	const char *g = "/run";
 	const struct shcap_stepper_stats *s = &r->stats;
+	const char *tu = shcap_scene_units(scene, SHCAP_U_TIME);
 	int st;
 
 	if ((st = shcap_h5_mkgroup(f, g)) ||
@@ -63,10 +65,10 @@ static int write_record(shcap_h5 *f, const struct shcap_run_report *r, const cha
 	    (st = shcap_h5_set_int(f, g, "rejected", s->rejected, NULL)) ||
 	    (st = shcap_h5_set_int(f, g, "rhs_evals", s->rhs_evals, NULL)) ||
 	    (st = shcap_h5_set_double(f, g, "wall_seconds", r->wall_seconds, "s")) ||
-	    (st = shcap_h5_set_double(f, g, "h_min", isfinite(s->h_min) ? s->h_min : 0, "1/gamma_max")) ||
+	    (st = shcap_h5_set_double(f, g, "h_min", isfinite(s->h_min) ? s->h_min : 0, tu)) ||
 	    (st = shcap_h5_set_double(f, g, "volume_drift", s->volume0 > 0 ? fabs(s->volume / s->volume0 - 1) : 0, "1")) ||
 	    (st = shcap_h5_set_double(f, g, "top_energy", s->top_energy, "1")) ||
-	    (st = shcap_h5_set_double(f, g, "t_reached", r->t, "1/gamma_max")) ||
+	    (st = shcap_h5_set_double(f, g, "t_reached", r->t, tu)) ||
 	    (st = shcap_h5_set_int(f, g, "threads", r->threads, NULL)) ||
 	    (st = shcap_h5_set_string(f, g, "quad_degrees", quad_text(r, used, sizeof used))) ||
 	    (st = shcap_h5_set_string(f, g, "terms", r->terms)) ||
@@ -85,7 +87,7 @@ static int start(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_par
 	if (!resume) {
 		memcpy(x, mesh->x0, 3 * mesh->ncoef * sizeof *x);
 		*t = 0, *h = 0, *n = 1;
-		if ((st = shcap_scene_write(f, par)) || (st = shcap_state_create(f, mesh->ncoef)) ||
+		if ((st = shcap_scene_write(f, par)) || (st = shcap_state_create(f, mesh->ncoef, &par->scene)) ||
 		    (st = shcap_capsule_velocity(cap, 0, x, u)))
 			return st;
 		return shcap_state_append(f, mesh->ncoef, 0, x, u, 0);
@@ -166,7 +168,7 @@ done:
 	else
 		snprintf(status, sizeof status, "%s: %s", shcap_strerror(st), shcap_errmsg());
 	if (n > 0) {
-		int s2 = write_record(f, report, status);
+		int s2 = write_record(f, &par->scene, report, status);
 		if (!st && !s2)
 			s2 = shcap_h5_set_int(f, "/state", "complete", 1, NULL);
 		if (!st)

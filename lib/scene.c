@@ -13,10 +13,24 @@
 
 double shcap_scene_shear(const struct shcap_scene *scene, double t)
 {
+	if (scene->flow == SHCAP_FLOW_NONE)
+		return 0;
 	return scene->omega > 0 ? cos(scene->omega * t) : 1.0;
 }
 
-enum kind { REAL, FLAG, LAW, METHOD };
+const char *shcap_scene_units(const struct shcap_scene *scene, const char *units)
+{
+	static const char *const to_none[][2] = {
+		{ "1/gamma_max", "mu*a/Gs" }, { "a*gamma_max", "Gs/mu" }, { "gamma_max", "Gs/(mu*a)" }
+	};
+
+	for (size_t i = 0; units && scene->flow == SHCAP_FLOW_NONE && i < 3; i++)
+		if (!strcmp(units, to_none[i][0]))
+			return to_none[i][1];
+	return units;
+}
+
+enum kind { REAL, FLAG, LAW, FLOW, METHOD };
 
 struct row {
 	struct shcap_scene_attr a;
@@ -34,6 +48,8 @@ struct row {
 static const struct row rows[] = {
 	{ { "ca", "--ca", "1", 1e-6, 1e3, REQUIRED }, REAL, AT(scene.ca), 0 },
 	{ { "omega", "--omega", "1", 0, 1e3, REQUIRED }, REAL, AT(scene.omega), 0 },
+	/* files before relaxation runs were all in shear */
+	{ { "flow", "--flow", NULL, 0, 0, SHCAP_FLOW_SHEAR }, FLOW, AT(scene.flow), 0 },
 	{ { "wall", "--no-wall", NULL, 0, 1, REQUIRED }, FLAG, AT(scene.wall), 0 },
 	{ { "law", "--law", NULL, 0, 0, REQUIRED }, LAW, AT(scene.law), 0 },
 	{ { "skalak_c", "--skalak-c", "1", -0.499, 1e4, REQUIRED }, REAL, AT(scene.skalak_c), 0 },
@@ -55,6 +71,7 @@ static const struct row rows[] = {
 enum { NROWS = sizeof rows / sizeof rows[0] };
 
 static const char *const law_names[] = { "neo-hookean", "skalak" };
+static const char *const flow_names[] = { "shear", "none" };
 
 static double *real_at(const struct shcap_run_params *par, const struct row *r)
 {
@@ -86,15 +103,21 @@ void shcap_scene_defaults(struct shcap_run_params *par)
 	par->limits = (struct shcap_stepper_limits){ 1e-2, 1e-3, 1e-9 };
 }
 
-static const char *name_of(const struct shcap_run_params *par, const struct row *r)
+/* The name of value v of a name attribute, NULL if v names nothing. */
+static const char *choice(enum kind kind, int v)
 {
-	int v = *int_at(par, r);
-
-	if (r->kind == LAW)
+	if (kind == LAW)
 		return v >= 0 && v < 2 ? law_names[v] : NULL;
+	if (kind == FLOW)
+		return v >= 0 && v < 2 ? flow_names[v] : NULL;
 	if (v < 0 || shcap_stepper_method_parse(shcap_stepper_method_name(v)) != v)
 		return NULL;
 	return shcap_stepper_method_name(v);
+}
+
+static const char *name_of(const struct shcap_run_params *par, const struct row *r)
+{
+	return choice(r->kind, *int_at(par, r));
 }
 
 static int check_row(const struct shcap_run_params *par, const struct row *r)
@@ -102,7 +125,7 @@ static int check_row(const struct shcap_run_params *par, const struct row *r)
 	const char *opt = r->a.option ? r->a.option : "";
 	double v;
 
-	if (r->kind == LAW || r->kind == METHOD) {
+	if (r->kind == LAW || r->kind == FLOW || r->kind == METHOD) {
 		if (!name_of(par, r))
 			return shcap_error(SHCAP_EINVAL, "/scene@%s = %d is not a known %s",
 			                   r->a.name, *int_at(par, r), r->a.name);
@@ -124,6 +147,11 @@ int shcap_scene_check(const struct shcap_run_params *par)
 	for (int i = 0; i < NROWS; i++)
 		if ((st = check_row(par, &rows[i])))
 			return st;
+	/* without flow the velocity scale is Gs/mu: Ca is 1 by definition, nothing oscillates */
+	if (par->scene.flow == SHCAP_FLOW_NONE && (par->scene.ca != 1 || par->scene.omega != 0))
+		return shcap_error(SHCAP_EINVAL, "/scene: flow none with ca = %g and omega = %g "
+		                   "(without flow ca is 1 and omega 0)", par->scene.ca,
+		                   par->scene.omega);
 	if (!(par->t_end / par->dt_out <= SHCAP_SCENE_OUTPUTS_MAX))
 		return shcap_error(SHCAP_EINVAL, "/scene: dt_out = %g up to t_end = %g would store "
 		                   "%.3g states, more than %g", par->dt_out, par->t_end,
@@ -136,7 +164,8 @@ static int write_row(shcap_h5 *f, const struct shcap_run_params *par, const stru
 	const char *g = "/scene";
 
 	switch (r->kind) {
-	case REAL: return shcap_h5_set_double(f, g, r->a.name, *real_at(par, r), r->a.units);
+	case REAL: return shcap_h5_set_double(f, g, r->a.name, *real_at(par, r),
+	                                      shcap_scene_units(&par->scene, r->a.units));
 	case FLAG: return shcap_h5_set_int(f, g, r->a.name, *int_at(par, r), NULL);
 	default:   break;
 	}
@@ -172,8 +201,10 @@ static int read_name(shcap_h5 *f, const struct row *r, int *out)
 
 	if (st)
 		return st;
-	*out = r->kind == LAW ? (!strcmp(s, law_names[0]) ? 0 : !strcmp(s, law_names[1]) ? 1 : -1)
-	                      : shcap_stepper_method_parse(s);
+	*out = -1;
+	for (int v = 0; choice(r->kind, v); v++)
+		if (!strcmp(s, choice(r->kind, v)))
+			*out = v;
 	if (*out < 0)
 		st = shcap_error(SHCAP_EFORMAT, "/scene@%s: unknown %s '%s'", r->a.name, r->a.name, s);
 	free(s);
@@ -188,7 +219,10 @@ static int read_row(shcap_h5 *f, struct shcap_run_params *par, const struct row 
 	/* a required attribute goes to its reader, which tells a missing one from a
 	 * damaged group */
 	if (!isnan(r->a.absent) && !shcap_h5_has_attr(f, "/scene", r->a.name)) {
-		*real_at(par, r) = r->a.absent; /* only reals are optional */
+		if (r->kind == REAL)
+			*real_at(par, r) = r->a.absent;
+		else
+			*int_at(par, r) = (int)r->a.absent;
 		return 0;
 	}
 	switch (r->kind) {

@@ -11,17 +11,27 @@
 
 #include "h5io.h"
 
+enum shcap_scene_flow {
+	SHCAP_FLOW_SHEAR = 0, /* u_inf = gamma(t) y e_x, units of time 1/gamma_max */
+	SHCAP_FLOW_NONE       /* no background flow (relaxation): time unit mu a / Gs, Ca 1 */
+};
+
 /* The physics: what the right-hand side of the dynamics depends on. */
 struct shcap_scene {
-	double ca;       /* capillary number mu gamma_max a / Gs, > 0 */
+	double ca;       /* capillary number mu gamma_max a / Gs, > 0 (1 without flow) */
 	double omega;    /* Omega = omega / gamma_max >= 0; 0 is steady shear */
+	int flow;        /* enum shcap_scene_flow */
 	int wall;        /* 1: plane wall at y = 0, 0: unbounded */
 	int law;         /* enum shcap_membrane_law */
 	double skalak_c; /* Skalak area-dilation parameter C (Skalak law only) */
 };
 
-/* Background shear rate gamma(t) / gamma_max. */
+/* Background shear rate gamma(t) / gamma_max (0 without flow). */
 double shcap_scene_shear(const struct shcap_scene *scene, double t);
+/* The unit string of a quantity in this scene: without flow, time is in mu a/Gs
+ * ("1/gamma_max" becomes "mu*a/Gs", "a*gamma_max" "Gs/mu", "gamma_max" "Gs/(mu*a)");
+ * any other string, and every string in shear, is returned as it is. */
+const char *shcap_scene_units(const struct shcap_scene *scene, const char *units);
 
 /* When the stepper gives up (stepper.h). */
 struct shcap_stepper_limits {

@@ -3,6 +3,7 @@
 #include <stddef.h>
 
 #include "h5io.h"
+#include "scene.h"
 #include "state.h"
 #include "status.h"
 
@@ -37,16 +38,18 @@ int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
 	return 0;
 }
 
-int shcap_state_create(shcap_h5 *f, size_t ncoef)
+int shcap_state_create(shcap_h5 *f, size_t ncoef, const struct shcap_scene *scene)
 {
+	const char *tu = shcap_scene_units(scene, SHCAP_U_TIME);
+	const char *vu = shcap_scene_units(scene, SHCAP_U_VELOCITY);
 	size_t dims[2] = { 3, ncoef };
 	int st;
 
 	if ((st = shcap_h5_mkgroup(f, "/state")) ||
 	    (st = shcap_h5_series_create(f, "/state/x", 2, dims, "a")) ||
-	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, SHCAP_U_VELOCITY)) ||
-	    (st = shcap_h5_series_create(f, "/state/h", 0, NULL, "1/gamma_max")) ||
-	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
+	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, vu)) ||
+	    (st = shcap_h5_series_create(f, "/state/h", 0, NULL, tu)) ||
+	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, tu)) ||
 	    (st = shcap_h5_set_int(f, "/state", "complete", 0, NULL)))
 		return st;
 	return 0;

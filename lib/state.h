@@ -10,8 +10,10 @@
 
 #include "h5io.h"
 
-/* Create the empty series for ncoef coefficients, and /state@complete = 0. */
-int shcap_state_create(shcap_h5 *f, size_t ncoef);
+/* Create the empty series for ncoef coefficients, in the units of scene (scene.h), and
+ * /state@complete = 0. */
+struct shcap_scene;
+int shcap_state_create(shcap_h5 *f, size_t ncoef, const struct shcap_scene *scene);
 /* Append the state at time t (x, u: 3 x ncoef; h the next step) and flush the file. */
 int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
                        const double *u, double h);

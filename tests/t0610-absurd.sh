@@ -239,6 +239,11 @@ if [ -x "$craft" ] && [ -e run.h5 ]; then
 		"$craft" attr run.h5 s.h5 /scene $a 1 && scene_bad s.h5 $a "a number"
 		"$craft" attr-delete run.h5 s.h5 /scene $a && scene_bad s.h5 $a "missing"
 	done
+	# flow may be missing (files before relaxation runs were in shear), not unknown; and
+	# without flow Ca is 1
+	"$craft" attr-string run.h5 s.h5 /scene flow stokes && scene_bad s.h5 flow "'stokes' (unknown)"
+	"$craft" attr run.h5 s.h5 /scene flow 1 && scene_bad s.h5 flow "a number"
+	"$craft" attr-string run.h5 s.h5 /scene flow none && scene_bad s.h5 flow "none with Ca 0.2"
 	# the crash of issue 10: Skalak with C = -1 made shcap-moments exit 139
 	"$craft" attr-string run.h5 sk.h5 /scene law skalak &&
 	"$craft" attr sk.h5 s.h5 /scene skalak_c -1 && scene_bad s.h5 skalak_c "-1 with law skalak"
