@@ -17,8 +17,8 @@ statements() {
 	D̂_peak levels off near 0.3 for Ca > 0.6	^dpeak_plateau_(lo|hi)_om1\.6667_
 	φ rises with Ca to ≈ 0.25	^lag_max_om1\.6667_
 	D̂_peak ∝ (a/h_ini)³ (exponent)	^wall_exponent_om
-	mean U_lat decreases with Ω (at the lowest and highest Ω; steps that decrease)	^omega_ulat_(first|last|decreasing)_h
-	mean U_lat decreases with H	^height_(ratio|decreasing)
+	mean U_lat decreases with Ω (at the lowest and the highest Ω, H = 1.5, 2, 3)	^omega_ulat_(first|last)_h(1\.5|2|3)$
+	mean U_lat decreases with H	^height_ratio
 	mean ΔN follows mean U_lat (correlation; Ca_opt of ΔN)	^(corr_ulat_dn|caopt_dn)_om1\.6667_
 	EOF
 }
@@ -29,7 +29,8 @@ cat <<EOF
 Each number behind the statements above, from the quick study (p = 8, tol 1e-4, 4
 periods, 1 skipped) and the full one (p = 12, tol 1e-5, 6 periods, 2 skipped).  The full
 study also samples more Ca and Ω, so an optimum or a fit may move with the sampling as
-well as with the resolution.  Differences are full against quick.
+well as with the resolution (counts such as "steps in Ω that decrease" are left out:
+they count different samples).  Differences are full against quick.
 
 | statement | number | quick | full | difference |
 | --- | --- | --- | --- | --- |
