@@ -22,7 +22,7 @@
 
 static const char usage[] =
 	"usage: shcap-step [-hqV] [--ca CA] [--omega W] [--flow shear|none] [--no-wall]\n"
-	"                  [--law neo-hookean|skalak] [--skalak-c C]\n"
+	"                  [--law neo-hookean|skalak|tension] [--skalak-c C]\n"
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
 	"                  [--max-volume-drift E] [--max-top-energy E] [--resume]\n"
@@ -38,7 +38,8 @@ static const char help[] =
 	"      --omega=W            shear frequency omega/gamma_max, >= 0 (default 0: steady)\n"
 	"      --flow=FLOW          shear (default) or none: relaxation, no --ca, --omega\n"
 	"      --no-wall            unbounded flow: no wall, no image terms\n"
-	"      --law=LAW            neo-hookean (default) or skalak\n"
+	"      --law=LAW            neo-hookean (default), skalak, or tension (a drop: Ca =\n"
+	"                           mu gamma_max a / sigma, tension unit sigma)\n"
 	"      --skalak-c=C         Skalak area-dilation parameter (default 1)\n"
 	"      --t-end=T            final time (default 10 in steady shear)\n"
 	"      --periods=N          final time N 2 pi / W (default 5 when W > 0)\n"
@@ -108,8 +109,10 @@ static void parse_choice(int c, struct options *o)
 			o->par.scene.law = SHCAP_LAW_NEOHOOKEAN;
 		else if (!strcmp(optarg, "skalak"))
 			o->par.scene.law = SHCAP_LAW_SKALAK;
+		else if (!strcmp(optarg, "tension"))
+			o->par.scene.law = SHCAP_LAW_TENSION;
 		else
-			tool_usage("--law: expected neo-hookean or skalak, got '%s'", optarg);
+			tool_usage("--law: expected neo-hookean, skalak or tension, got '%s'", optarg);
 	} else if ((o->par.method = shcap_stepper_method_parse(optarg)) < 0) {
 		tool_usage("--method: expected imex4, imex3, imex2, rkf45, rkck or rk8pd, "
 		           "got '%s'", optarg);

@@ -53,7 +53,8 @@ static void name_terms(shcap_capsule *c)
 {
 	snprintf(c->terms, sizeof c->terms, "single-layer%s %s",
 	         c->scene.wall ? " blake-image" : "",
-	         c->scene.law == SHCAP_LAW_SKALAK ? "skalak" : "neo-hookean");
+	         c->scene.law == SHCAP_LAW_SKALAK ? "skalak" :
+	         c->scene.law == SHCAP_LAW_TENSION ? "tension" : "neo-hookean");
 }
 
 /* The rungs for fine degree q and targets of degree p + 1. */
@@ -265,6 +266,118 @@ int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, doubl
 		if (!isfinite(u_coef[i]))
 			return shcap_error(SHCAP_ENUMERIC, "non-finite membrane velocity");
 	return 0;
+}
+
+/* x = M^-1 b for a 3x3 matrix M (row-major) by Cramer's rule. */
+static double det3(const double *M)
+{
+	return M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+	       M[2] * (M[3] * M[7] - M[4] * M[6]);
+}
+
+static void solve3(const double *M, const double *b, double *x)
+{
+	double d = det3(M), T[9];
+
+	for (int col = 0; col < 3; col++) {
+		memcpy(T, M, sizeof T);
+		for (int a = 0; a < 3; a++)
+			T[3 * a + col] = b[a];
+		x[col] = det3(T) / d;
+	}
+}
+
+/* The rigid motion V + W x (x - xc) closest to the velocity u (3 x nq on the fine grid)
+ * in the area-weighted least-squares sense: V the mean velocity, xc the centroid of
+ * the surface, W from L = J W with L = int r x (u - V) dS and J = int (|r|^2 I - r r) dS,
+ * r = x - xc (J is positive definite for any surface that is not a line). */
+static void rigid_fit(const shcap_capsule *c, const double *X, const double *u, double V[3],
+                      double xc[3], double W[3])
+{
+	const size_t nq = shcap_sht_npoints(c->sht_q);
+	const int nlon = shcap_sht_nlon(c->sht_q);
+	double A = 0, L[3] = { 0 }, J[9] = { 0 };
+
+	memset(V, 0, 3 * sizeof *V), memset(xc, 0, 3 * sizeof *xc);
+	for (size_t i = 0; i < nq; i++) {
+		double w = shcap_sht_area_weight(c->sht_q, (int)(i / nlon)) * c->dS[i];
+		A += w;
+		for (int a = 0; a < 3; a++)
+			V[a] += w * u[a * nq + i], xc[a] += w * X[a * nq + i];
+	}
+	for (int a = 0; a < 3; a++)
+		V[a] /= A, xc[a] /= A;
+	for (size_t i = 0; i < nq; i++) {
+		double w = shcap_sht_area_weight(c->sht_q, (int)(i / nlon)) * c->dS[i], r[3], q[3];
+		for (int a = 0; a < 3; a++)
+			r[a] = X[a * nq + i] - xc[a], q[a] = u[a * nq + i] - V[a];
+		for (int a = 0; a < 3; a++) {
+			int b = (a + 1) % 3, d = (a + 2) % 3;
+			L[a] += w * (r[b] * q[d] - r[d] * q[b]);
+			for (int e = 0; e < 3; e++)
+				J[3 * a + e] += w * ((a == e) * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) -
+				                     r[a] * r[e]);
+		}
+	}
+	solve3(J, L, W);
+}
+
+/* A drop (law tension) has no shear elasticity, so how its points move along the
+ * surface is free. Moving them with the fluid lets the tank-treading flow stretch and
+ * crowd the grid until it tangles (measured: volume drift from t ~ 2 at Ca 0.1, p 8);
+ * moving them with the normal velocity alone leaves them behind as the drop translates
+ * (gone unstable by t ~ 0.65). They move instead with the rigid motion closest to the
+ * fluid's plus the normal part of the rest,
+ *     v = g + ((u - g).n) n,    g = V + W x (x - xc)   (rigid_fit),
+ * which moves the surface exactly as u does (same normal velocity) and the grid only
+ * rigidly along it. Formed on the fine grid, with the load's normals and positions for
+ * the same shape, and filtered back to degree p. */
+static int drop_motion(shcap_capsule *c, double *u_coef)
+{
+	const size_t nq = shcap_sht_npoints(c->sht_q), ncp = shcap_sht_ncoef(c->p);
+	const double *n = shcap_membrane_normal(c->mem), *X = shcap_membrane_position(c->mem);
+	double *ug = c->vol, *cq = c->vol + 9 * nq; /* the volume's scratch, free here */
+	double V[3], xc[3], W[3];
+
+	for (int k = 0; k < 3; k++) {
+		shcap_sht_resize(c->p, u_coef + k * ncp, c->q, cq);
+		shcap_sht_synthesise(c->sht_q, cq, ug + k * nq);
+	}
+	rigid_fit(c, X, ug, V, xc, W);
+	for (size_t i = 0; i < nq; i++) {
+		double r[3], g[3], un = 0;
+		for (int a = 0; a < 3; a++)
+			r[a] = X[a * nq + i] - xc[a];
+		for (int a = 0; a < 3; a++)
+			g[a] = V[a] + W[(a + 1) % 3] * r[(a + 2) % 3] - W[(a + 2) % 3] * r[(a + 1) % 3];
+		for (int a = 0; a < 3; a++)
+			un += (ug[a * nq + i] - g[a]) * n[a * nq + i];
+		for (int a = 0; a < 3; a++)
+			ug[a * nq + i] = g[a] + un * n[a * nq + i];
+	}
+	for (int k = 0; k < 3; k++) {
+		shcap_sht_analyse(c->sht_q, ug + k * nq, cq);
+		shcap_sht_resize(c->q, cq, c->p, u_coef + k * ncp);
+	}
+	return 0;
+}
+
+int shcap_capsule_motion(shcap_capsule *c, double t, const double *x_coef, double *v_coef)
+{
+	int st = shcap_capsule_velocity(c, t, x_coef, v_coef);
+
+	if (st || c->scene.law != SHCAP_LAW_TENSION)
+		return st;
+	return drop_motion(c, v_coef);
+}
+
+int shcap_capsule_elastic_motion(shcap_capsule *c, const double *x_coef, double *v_coef)
+{
+	int st = shcap_capsule_elastic_velocity(c, x_coef, v_coef);
+
+	if (st || c->scene.law != SHCAP_LAW_TENSION)
+		return st;
+	return drop_motion(c, v_coef);
 }
 
 int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, double *u_coef)

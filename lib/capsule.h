@@ -35,6 +35,14 @@ int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, dou
 /* The same without the background flow: the velocity the membrane load induces. */
 int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, double *u_coef);
 
+/* The motion of the parameterisation, dx/dt: the velocity above for a capsule, whose
+ * points are material; for a drop (law tension), the rigid motion closest to the
+ * velocity plus the normal part of the rest, which moves the surface as the fluid does
+ * but keeps the grid from being stretched along it (capsule.c). What the fluid does,
+ * the centroid's velocity included, is the velocity: that is what a run stores. */
+int shcap_capsule_motion(shcap_capsule *c, double t, const double *x_coef, double *v_coef);
+int shcap_capsule_elastic_motion(shcap_capsule *c, const double *x_coef, double *v_coef);
+
 /* Enclosed volume of the surface x_coef (units a^3), spectral quadrature on the fine grid. */
 double shcap_capsule_volume(shcap_capsule *c, const double *x_coef);
 /* Share of the energy sum |c_nm|^2 (all three components, degrees n >= 1) held by the top
@@ -43,7 +51,7 @@ double shcap_capsule_top_energy(int p, const double *x_coef);
 
 /* The terms of the right-hand side this capsule evaluates, space-separated, in the order
  * of the boundary integral: "single-layer", "blake-image" with a wall, then the membrane
- * law ("neo-hookean", "skalak"). What a scene does not switch on is not named (nor
+ * law ("neo-hookean", "skalak", "tension"). What a scene does not switch on is not named (nor
  * allocated, nor evaluated). */
 const char *shcap_capsule_terms(const shcap_capsule *c);
 

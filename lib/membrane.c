@@ -102,7 +102,7 @@ shcap_membrane *shcap_membrane_alloc(int p, int q, const double *ref_coef, int l
 		            p, q, SHCAP_SHT_PMAX);
 		return NULL;
 	}
-	if (law != SHCAP_LAW_NEOHOOKEAN && law != SHCAP_LAW_SKALAK) {
+	if (law != SHCAP_LAW_NEOHOOKEAN && law != SHCAP_LAW_SKALAK && law != SHCAP_LAW_TENSION) {
 		shcap_error(SHCAP_EINVAL, "unknown membrane law %d", law);
 		return NULL;
 	}
@@ -187,7 +187,11 @@ static double node_tension(shcap_membrane *m, size_t i)
 			          Gpp * ap[a] * ap[b];
 			P[a][b] = (a == b) - n[a] * n[b];
 		}
-	if (m->law == SHCAP_LAW_NEOHOOKEAN) {
+	if (m->law == SHCAP_LAW_TENSION) {
+		/* no elasticity: the isotropic tension of an interface, f = ∇s·P = −(∇s·n) n */
+		for (int s = 0; s < 6; s++)
+			t[s] = P[tj[s]][tk[s]];
+	} else if (m->law == SHCAP_LAW_NEOHOOKEAN) {
 		double iJ2 = 1 / (J * J);
 		for (int s = 0; s < 6; s++)
 			t[s] = (B[tj[s]][tk[s]] - iJ2 * P[tj[s]][tk[s]]) / J;

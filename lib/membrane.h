@@ -21,7 +21,8 @@
 
 enum shcap_membrane_law {
 	SHCAP_LAW_NEOHOOKEAN = 0, /* τ = (B − J⁻² P)/J */
-	SHCAP_LAW_SKALAK          /* τ = (B·B − B + C J²(J²−1) P)/J, area dilation C */
+	SHCAP_LAW_SKALAK,         /* τ = (B·B − B + C J²(J²−1) P)/J, area dilation C */
+	SHCAP_LAW_TENSION         /* τ = P: a drop's uniform interfacial tension (unit σ) */
 };
 
 typedef struct shcap_membrane shcap_membrane;

@@ -20,13 +20,21 @@ double shcap_scene_shear(const struct shcap_scene *scene, double t)
 
 const char *shcap_scene_units(const struct shcap_scene *scene, const char *units)
 {
-	static const char *const to_none[][2] = {
+	static const char *const no_flow[][2] = {
 		{ "1/gamma_max", "mu*a/Gs" }, { "a*gamma_max", "Gs/mu" }, { "gamma_max", "Gs/(mu*a)" }
+	};
+	/* a drop's tension unit is its interfacial tension sigma */
+	static const char *const drop[][2] = {
+		{ "mu*a/Gs", "mu*a/sigma" }, { "Gs/mu", "sigma/mu" }, { "Gs/(mu*a)", "sigma/(mu*a)" },
+		{ "Gs*a^2", "sigma*a^2" }, { "Gs/a", "sigma/a" }, { "Gs", "sigma" }
 	};
 
 	for (size_t i = 0; units && scene->flow == SHCAP_FLOW_NONE && i < 3; i++)
-		if (!strcmp(units, to_none[i][0]))
-			return to_none[i][1];
+		if (!strcmp(units, no_flow[i][0]))
+			units = no_flow[i][1];
+	for (size_t i = 0; units && scene->law == SHCAP_LAW_TENSION && i < 6; i++)
+		if (!strcmp(units, drop[i][0]))
+			return drop[i][1];
 	return units;
 }
 
@@ -70,7 +78,7 @@ static const struct row rows[] = {
 };
 enum { NROWS = sizeof rows / sizeof rows[0] };
 
-static const char *const law_names[] = { "neo-hookean", "skalak" };
+static const char *const law_names[] = { "neo-hookean", "skalak", "tension" };
 static const char *const flow_names[] = { "shear", "none" };
 
 static double *real_at(const struct shcap_run_params *par, const struct row *r)
@@ -107,7 +115,7 @@ void shcap_scene_defaults(struct shcap_run_params *par)
 static const char *choice(enum kind kind, int v)
 {
 	if (kind == LAW)
-		return v >= 0 && v < 2 ? law_names[v] : NULL;
+		return v >= 0 && v < 3 ? law_names[v] : NULL;
 	if (kind == FLOW)
 		return v >= 0 && v < 2 ? flow_names[v] : NULL;
 	if (v < 0 || shcap_stepper_method_parse(shcap_stepper_method_name(v)) != v)

@@ -22,7 +22,7 @@ struct shcap_scene {
 	double omega;    /* Omega = omega / gamma_max >= 0; 0 is steady shear */
 	int flow;        /* enum shcap_scene_flow */
 	int wall;        /* 1: plane wall at y = 0, 0: unbounded */
-	int law;         /* enum shcap_membrane_law */
+	int law;         /* enum shcap_membrane_law (tension: a drop; Ca = mu gamma a/sigma) */
 	double skalak_c; /* Skalak area-dilation parameter C (Skalak law only) */
 };
 
@@ -30,7 +30,8 @@ struct shcap_scene {
 double shcap_scene_shear(const struct shcap_scene *scene, double t);
 /* The unit string of a quantity in this scene: without flow, time is in mu a/Gs
  * ("1/gamma_max" becomes "mu*a/Gs", "a*gamma_max" "Gs/mu", "gamma_max" "Gs/(mu*a)");
- * any other string, and every string in shear, is returned as it is. */
+ * for a drop (law tension) the tension unit Gs becomes sigma ("Gs*a^2" "sigma*a^2", ...);
+ * any other string is returned as it is. */
 const char *shcap_scene_units(const struct shcap_scene *scene, const char *units);
 
 /* When the stepper gives up (stepper.h). */

@@ -60,7 +60,7 @@ static int respond(shcap_sphereop *op, shcap_capsule *cap, const double *ref, in
 	shcap_vsh_to_cartesian(op->vsh, op->a, op->b, op->c, x);
 	for (size_t i = 0; i < 3 * nc; i++)
 		x[i] = ref[i] + eps * x[i];
-	st = shcap_capsule_elastic_velocity(cap, x, u);
+	st = shcap_capsule_elastic_motion(cap, x, u);
 	if (st)
 		return st;
 	for (size_t i = 0; i < 3 * nc; i++)

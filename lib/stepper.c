@@ -56,7 +56,7 @@ static int gsl_rhs(double t, const double y[], double dydt[], void *params)
 {
 	shcap_stepper *st = params;
 
-	st->rhs_status = shcap_capsule_velocity(st->cap, t, y, dydt);
+	st->rhs_status = shcap_capsule_motion(st->cap, t, y, dydt);
 	if (st->rhs_status) /* remember why: GSL retries the step with half the size */
 		snprintf(st->rhs_msg, sizeof st->rhs_msg, "%s", shcap_errmsg());
 	return st->rhs_status ? GSL_FAILURE : GSL_SUCCESS;
@@ -247,7 +247,7 @@ static int imex_level(shcap_stepper *st, int j, double t, double H, const double
 
 	imex_euler(st, h, R, x, st->k0, T);
 	for (int i = 1; i < n; i++) {
-		if ((s = shcap_capsule_velocity(st->cap, t + i * h, T, st->k1)))
+		if ((s = shcap_capsule_motion(st->cap, t + i * h, T, st->k1)))
 			return s;
 		memcpy(st->y1, T, st->n * sizeof *T);
 		imex_euler(st, h, R, st->y1, st->k1, T);
@@ -302,7 +302,7 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 
 		if (!have_k0) {
 			if ((s = shcap_sphereop_rotation_of(st->p, x, R)) ||
-			    (s = shcap_capsule_velocity(st->cap, *t, x, st->k0)))
+			    (s = shcap_capsule_motion(st->cap, *t, x, st->k0)))
 				return shcap_error(SHCAP_EUNSTABLE, "unstable at t = %.6g: %s", *t,
 				                   shcap_errmsg());
 			have_k0 = 1;

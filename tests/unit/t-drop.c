@@ -1,0 +1,161 @@
+/* Drops (--law tension: a uniform interfacial tension, Ca = mu gamma a / sigma), viscosity
+ * ratio 1, unbounded: in steady shear at small Ca the Taylor deformation is Taylor's
+ * D = (19 lambda + 16)/(16 lambda + 16) Ca = (35/32) Ca; without flow a slightly
+ * ellipsoidal drop relaxes at Rallison's rate 40 (lambda + 1)/((2 lambda + 3)(19 lambda
+ * + 16)) = 16/35 sigma/(mu a) (Rallison 1984, Annu. Rev. Fluid Mech. 16); the volume is
+ * kept; the grid, moved rigidly along the surface (capsule.c), stays smooth over a long
+ * run in shear while the fluid tank-treads (the top degrees hold almost no energy), and
+ * the stored velocity is the fluid's, not the grid's. TAP on stdout. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "capsule.h"
+#include "membrane.h"
+#include "mesh.h"
+#include "moments.h"
+#include "sht.h"
+#include "status.h"
+#include "stepper.h"
+#include "tap.h"
+
+struct run {
+	shcap_mesh *m;
+	shcap_capsule *cap;
+	shcap_stepper *st;
+	shcap_moments_workspace *mw;
+	double *x, *u, t, h;
+};
+
+static int run_init(struct run *r, const struct shcap_scene *sc, double e, int p, double tol)
+{
+	struct shcap_mesh_spec spec;
+
+	memset(r, 0, sizeof *r);
+	shcap_mesh_spec_default(&spec);
+	spec.p = p;
+	if (e > 0) {
+		spec.shape = SHCAP_MESH_ELLIPSOID;
+		spec.axes[0] = 1 + e, spec.axes[1] = spec.axes[2] = 1 / sqrt(1 + e);
+	}
+	if (shcap_mesh_build(&spec, &r->m))
+		return 1;
+	r->x = malloc(6 * r->m->ncoef * sizeof *r->x);
+	r->u = r->x ? r->x + 3 * r->m->ncoef : NULL;
+	r->cap = shcap_capsule_alloc(p, r->m->q, r->m->ref, sc);
+	r->st = r->cap ? shcap_stepper_alloc(r->cap, SHCAP_METHOD_IMEX4, tol, NULL) : NULL;
+	r->mw = shcap_moments_alloc(p, r->m->q);
+	if (!r->x || !r->st || !r->mw)
+		return 1;
+	memcpy(r->x, r->m->x0, 3 * r->m->ncoef * sizeof *r->x);
+	return 0;
+}
+
+/* Advance to t1 and measure (the velocity stored: the fluid's); NaN on failure. */
+static int run_to(struct run *r, double t1, struct shcap_moments *mo)
+{
+	const struct shcap_scene *sc = shcap_capsule_scene(r->cap);
+	int st = shcap_stepper_advance(r->st, &r->t, t1, r->x, &r->h, NULL);
+
+	if (!st)
+		st = shcap_capsule_velocity(r->cap, r->t, r->x, r->u);
+	if (!st)
+		st = shcap_moments_eval(r->mw, r->t, shcap_scene_shear(sc, r->t), sc->ca, r->x,
+		                        r->u, NULL, mo);
+	if (st) {
+		printf("# run failed at t = %g: %s\n", r->t, shcap_errmsg());
+		mo->d_taylor = mo->volume = mo->velocity[0] = NAN;
+	}
+	return st;
+}
+
+static void run_free(struct run *r)
+{
+	shcap_moments_free(r->mw);
+	shcap_stepper_free(r->st);
+	shcap_capsule_free(r->cap);
+	shcap_mesh_free(r->m);
+	free(r->x);
+}
+
+static const double V0 = 4 * M_PI / 3;
+
+static void taylor(void)
+{
+	struct shcap_scene sc = { .ca = 0.01, .law = SHCAP_LAW_TENSION, .wall = 0 };
+	struct shcap_moments mo;
+	struct run r;
+
+	if (!ok(run_init(&r, &sc, 0, 8, 1e-8) == 0, "drop, Ca = 0.01, p = 8: set up")) {
+		run_free(&r);
+		return;
+	}
+	ok(run_to(&r, 1, &mo) == 0, "runs to t = 1 (about 45 relaxation times)");
+	/* measured 0.01093798 against 0.01093750: 4.4e-5 (the higher-order terms in Ca:
+	 * Ca = 0.1 gives 4.6e-3, a hundredfold for tenfold Ca); 2e-4 is 4.6 times that */
+	ok_rel(mo.d_taylor, 35.0 / 32 * sc.ca, 2e-4, "steady D = (35/32) Ca (Taylor, lambda "
+	       "= 1; rel 2e-4)");
+	ok_rel(mo.volume, V0, 2e-9, "volume kept to 2e-9 (measured 3.6e-10)");
+	/* the centre sits at height 2 where the shear flow moves at 2: the drop moves with
+	 * it, and the stored velocity is the fluid's (the grid moves rigidly too) */
+	ok_rel(mo.velocity[0], 2, 1e-12, "centroid velocity U_x = 2, the flow at the centre "
+	       "(measured 2e-15)");
+	run_free(&r);
+}
+
+static void relaxation(void)
+{
+	struct shcap_scene sc = { .ca = 1, .law = SHCAP_LAW_TENSION, .wall = 0,
+	                          .flow = SHCAP_FLOW_NONE };
+	struct shcap_moments m1, m2;
+	struct run r;
+	double rate;
+
+	if (!ok(run_init(&r, &sc, 0.0005, 8, 1e-10) == 0, "relaxing drop, e = 0.0005: set up")) {
+		run_free(&r);
+		return;
+	}
+	ok(run_to(&r, 4, &m1) == 0 && run_to(&r, 5, &m2) == 0, "relaxes to t = 5");
+	rate = log(m1.d_taylor / m2.d_taylor);
+	/* measured 0.457119 against 16/35 = 0.457143: 5.2e-5, an independent check of the
+	 * tension law, the single layer and the time unit of --flow none; 2e-4 is 4 times */
+	ok_rel(rate, 16.0 / 35, 2e-4, "D decays at Rallison's rate 16/35 sigma/(mu a) "
+	       "(lambda = 1, t = 4..5; rel 2e-4)");
+	ok_rel(m2.volume, V0, 1e-11, "volume kept to 1e-11 (measured 1.5e-13)");
+	run_free(&r);
+}
+
+static void long_shear(void)
+{
+	struct shcap_scene sc = { .ca = 0.15, .law = SHCAP_LAW_TENSION, .wall = 0 };
+	struct shcap_moments mo;
+	struct run r;
+	double top1, top2;
+
+	if (!ok(run_init(&r, &sc, 0, 8, 1e-6) == 0, "drop, Ca = 0.15, p = 8: set up")) {
+		run_free(&r);
+		return;
+	}
+	ok(run_to(&r, 2.5, &mo) == 0, "steady by t = 2.5");
+	top1 = shcap_capsule_top_energy(8, r.x);
+	ok(run_to(&r, 10, &mo) == 0, "runs to t = 10 (the fluid tank-treads about 1.5 turns)");
+	top2 = shcap_capsule_top_energy(8, r.x);
+	/* measured 6.5e-6 at t = 2.5, 8.6e-6 at t = 10 (1.33 times): the shape is steady,
+	 * its spectrum grows slowly as the grid turns through it at p = 8 (at p = 12 the
+	 * volume then holds to 7e-7 over t = 20); points moved with the fluid drift in
+	 * volume from t ~ 2 */
+	ok(top2 < 2 * top1, "grid smooth: the top-degree energy %.3g at t = 10 is that of the "
+	   "steady shape at t = 2.5 (%.3g; < 2 times)", top2, top1);
+	/* measured 3.7e-5 */
+	ok_rel(mo.volume, V0, 1e-4, "volume kept to 1e-4 over t = 10 at p = 8");
+	run_free(&r);
+}
+
+int main(void)
+{
+	taylor();
+	relaxation();
+	long_shear();
+	return done_testing();
+}
