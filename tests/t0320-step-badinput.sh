@@ -46,7 +46,7 @@ usage "--t-end and --periods are exclusive" --ca 0.1 --omega 1 --t-end 1 --perio
 usage "--method: expected imex4, imex3, imex2, rkf45, rkck or rk8pd, got 'bogus'" \
 	--ca 0.1 --method bogus m.h5
 usage "--method: expected" --ca 0.1 --method IMEX4 m.h5
-usage "--law: expected neo-hookean or skalak, got 'bogus'" --ca 0.1 --law bogus m.h5
+usage "--law: expected neo-hookean, skalak or tension, got 'bogus'" --ca 0.1 --law bogus m.h5
 usage "--resume needs -o FILE" --ca 0.1 --resume -o - m.h5
 usage "unknown or ambiguous option --frobnicate" --ca 0.1 --frobnicate m.h5
 usage "unknown option -x" --ca 0.1 -x m.h5
