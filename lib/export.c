@@ -333,7 +333,8 @@ static void print_exact(FILE *out, double v)
 struct exported {
 	size_t state;
 	double t, gamma;
-	const char *time_units, *velocity_units; /* of the scene (shcap_scene_units) */
+	/* of the scene (shcap_scene_units): without flow, and for a drop */
+	const char *time_units, *velocity_units, *load_units, *tension_units;
 };
 
 static void xml_escaped(FILE *out, const char *s)
@@ -483,11 +484,11 @@ static int write_state(shcap_h5 *out, const char *g, const shcap_export *e,
 	W("position", 2, d3, fl->position, SHCAP_U_LENGTH);
 	if (fl->velocity)
 		W("velocity", 2, d3, fl->velocity, ex->velocity_units);
-	W("load", 2, d3, fl->load, SHCAP_U_LOAD);
-	W("load_normal", 1, d1, fl->load_normal, SHCAP_U_LOAD);
-	W("tension", 2, d6, fl->tension, SHCAP_U_TENSION);
-	W("tension_max", 1, d1, fl->tension_max, SHCAP_U_TENSION);
-	W("tension_min", 1, d1, fl->tension_min, SHCAP_U_TENSION);
+	W("load", 2, d3, fl->load, ex->load_units);
+	W("load_normal", 1, d1, fl->load_normal, ex->load_units);
+	W("tension", 2, d6, fl->tension, ex->tension_units);
+	W("tension_max", 1, d1, fl->tension_max, ex->tension_units);
+	W("tension_min", 1, d1, fl->tension_min, ex->tension_units);
 #undef W
 	if (!st)
 		st = shcap_h5_set_double(out, g, "t", ex->t, ex->time_units);
@@ -604,6 +605,8 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 		ex[k].gamma = shcap_scene_shear(&in->par.scene, ex[k].t);
 		ex[k].time_units = shcap_scene_units(&in->par.scene, SHCAP_U_TIME);
 		ex[k].velocity_units = shcap_scene_units(&in->par.scene, SHCAP_U_VELOCITY);
+		ex[k].load_units = shcap_scene_units(&in->par.scene, SHCAP_U_LOAD);
+		ex[k].tension_units = shcap_scene_units(&in->par.scene, SHCAP_U_TENSION);
 		if ((st = shcap_export_eval(e, x, in->has_u ? u : NULL, &fl))) {
 			st = shcap_error(st, "state %zu (t = %g): %s", ex[k].state, ex[k].t,
 			                 shcap_errmsg());

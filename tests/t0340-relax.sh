@@ -6,7 +6,8 @@
 # rate of /moments is 0. --ca, --omega, --periods and an unknown flow are usage errors;
 # shcap-lag refuses the moments (no shear to lag behind); a resume must keep the flow;
 # a run of the paper's scene is unchanged (its /scene@flow is shear, and a file without
-# the attribute, as written before it existed, reads as shear). TAP on stdout.
+# the attribute, as written before it existed, reads as shear); a drop's files name
+# sigma as the unit of tension. TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -67,5 +68,15 @@ if [ -x "$craft" ] && "$craft" attr-delete p.h5 old.h5 /scene flow &&
    "$moments" -q --tsv p.h5 > a.tsv && "$moments" -q --tsv old.h5 > b.tsv && cmp -s a.tsv b.tsv; then
 	ok "a run without /scene@flow (older files) reads as shear: the same moments"
 else nok "a run without /scene@flow reads as shear" "$(diff a.tsv b.tsv 2>&1 | head -3)"; fi
+
+# a drop (--law tension): tensions in units of sigma wherever a unit names them
+"$step" -q --threads 1 --ca 0.1 --law tension --t-end 0.2 -o d.h5 s.h5 2>err.txt &&
+	"$moments" -q -o dm.h5 d.h5 && "$export_" -q -o d.xmf d.h5 ||
+	nok "a drop: shcap-step --law tension, moments, export" "$(cat err.txt)"
+u="$(attr d.h5 /run/terms); $(attr dm.h5 /moments/stresslet/units)"
+u="$u $(attr d.fields.h5 /surface/000000/tension/units) $(attr d.fields.h5 /surface/000000/load/units)"
+if [ "$u" = "single-layer blake-image tension; sigma*a^2 sigma sigma/a" ]; then
+	ok "a drop: terms '... tension', stresslet in sigma*a^2, tension sigma, load sigma/a"
+else nok "a drop: terms and units in sigma" "$u"; fi
 
 echo "1..$n"
