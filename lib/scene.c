@@ -157,7 +157,7 @@ int shcap_scene_check(const struct shcap_run_params *par)
 			return st;
 	/* without flow the velocity scale is Gs/mu: Ca is 1 by definition, nothing oscillates */
 	if (par->scene.flow == SHCAP_FLOW_NONE && (par->scene.ca != 1 || par->scene.omega != 0))
-		return shcap_error(SHCAP_EINVAL, "/scene: flow none with ca = %g and omega = %g "
+		return shcap_error(SHCAP_EINVAL, "/scene@flow = none with ca = %g and omega = %g "
 		                   "(without flow ca is 1 and omega 0)", par->scene.ca,
 		                   par->scene.omega);
 	if (!(par->t_end / par->dt_out <= SHCAP_SCENE_OUTPUTS_MAX))

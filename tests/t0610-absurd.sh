@@ -195,7 +195,10 @@ scene_bad() {
 		else timeout 20 "$BIN/$tool" -q -o out.xmf "$1" 2>stderr.txt; fi
 		rc=$?
 		l1=$(sed -n 1p stderr.txt)
-		case $l1 in "$tool: $1: "*"$2"*) good=1 ;; *) good=0 ;; esac
+		# the attribute named as such ("/scene@ca =", "attribute ca of", "no attribute
+		# ca"), not just its letters somewhere ("ca" is in "cannot")
+		case $l1 in "$tool: $1: "*) good=1 ;; *) good=0 ;; esac
+		printf '%s\n' "$l1" | grep -Eq "(@| attribute )$2( |:|$)" || good=0
 		if [ $rc -eq 1 ] && [ $good -eq 1 ] && [ "$(wc -l < stderr.txt)" -eq 1 ] &&
 		   [ ! -e out.h5 ] && [ ! -e out.xmf ] && [ ! -e out.fields.h5 ]; then
 			ok "$tool, /scene@$2 $3: exit 1, '$l1'"
