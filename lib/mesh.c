@@ -317,6 +317,36 @@ static int gauss(int deg, double *x, double *w)
 	return 0;
 }
 
+int shcap_mesh_resize(const shcap_mesh *m, int p, shcap_mesh **out)
+{
+	shcap_mesh *r;
+	int st;
+
+	*out = NULL;
+	if (p < 1 || p > SHCAP_MESH_PMAX || m->u * p > SHCAP_SHT_PMAX)
+		return shcap_error(SHCAP_EINVAL, "cannot resize a mesh to degree %d", p);
+	if ((st = mesh_alloc(p, m->u, &r)))
+		return st;
+	r->radius = m->radius;
+	r->height = m->height;
+	r->shape = m->shape;
+	r->axis = m->axis;
+	r->reference = m->reference;
+	memcpy(r->axes, m->axes, sizeof r->axes);
+	memcpy(r->ref_axes, m->ref_axes, sizeof r->ref_axes);
+	for (int c = 0; c < 3; c++) {
+		shcap_sht_resize(m->p, m->ref + c * m->ncoef, p, r->ref + c * r->ncoef);
+		shcap_sht_resize(m->p, m->x0 + c * m->ncoef, p, r->x0 + c * r->ncoef);
+	}
+	if ((st = gauss(p, r->cos_theta, r->weights)) ||
+	    (st = gauss(r->q, r->cos_theta_fine, r->weights_fine))) {
+		shcap_mesh_free(r);
+		return st;
+	}
+	*out = r;
+	return 0;
+}
+
 /* A shape in its local frame (mesh.h): semi-axes a (x', y', z'), z' = a[2] cos t for
  * an ellipsoid, a[2] times the Evans-Fung profile for an rbc; z' put on world axis. */
 struct local_shape {

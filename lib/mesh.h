@@ -117,6 +117,11 @@ int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f);
  * absent axis is z, as in files older than it), grid nodes those of lib/sht, values
  * finite, the surface above the wall. SHCAP_EFORMAT with the first problem found. */
 int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out);
+/* The mesh m at degree p (same factor u, fine degree u p): its initial and reference
+ * coefficients truncated (or zero-padded) to degree p, the grids of degree p. The
+ * companion of an error estimate (estimate.h) is stepped on it. SHCAP_EINVAL for a
+ * degree out of range. */
+int shcap_mesh_resize(const shcap_mesh *m, int p, shcap_mesh **out);
 void shcap_mesh_free(shcap_mesh *m);
 
 #endif

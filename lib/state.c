@@ -1,28 +1,49 @@
 /* The states of a run in /state (shcap(5)): created empty, appended one by one and
  * flushed, counted, read back, checked and realigned after a kill. Interface: state.h. */
 #include <stddef.h>
+#include <stdio.h>
 
 #include "h5io.h"
 #include "scene.h"
 #include "state.h"
 #include "status.h"
 
+/* A series path "G/NAME" into buf. */
+static const char *series(char *buf, size_t len, const char *g, const char *name)
+{
+	snprintf(buf, len, "%s/%s", g, name);
+	return buf;
+}
+
+int shcap_state_count_in(shcap_h5 *f, const char *g, size_t *n)
+{
+	char p[SHCAP_STATE_PATHMAX];
+	return shcap_h5_series_length(f, series(p, sizeof p, g, "t"), n);
+}
+
 int shcap_state_count(shcap_h5 *f, size_t *n)
 {
-	return shcap_h5_series_length(f, "/state/t", n);
+	return shcap_state_count_in(f, "/state", n);
+}
+
+int shcap_state_read_in(shcap_h5 *f, const char *g, size_t ncoef, size_t i, double *t,
+                        double *x, double *u, double *h)
+{
+	char p[SHCAP_STATE_PATHMAX];
+	int st;
+
+	if ((st = shcap_h5_series_read_row(f, series(p, sizeof p, g, "t"), i, t, 1)) ||
+	    (st = shcap_h5_series_read_row(f, series(p, sizeof p, g, "x"), i, x, 3 * ncoef)) ||
+	    (u && (st = shcap_h5_series_read_row(f, series(p, sizeof p, g, "u"), i, u, 3 * ncoef))) ||
+	    (h && (st = shcap_h5_series_read_row(f, series(p, sizeof p, g, "h"), i, h, 1))))
+		return st;
+	return 0;
 }
 
 int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, double *u,
                      double *h)
 {
-	int st;
-
-	if ((st = shcap_h5_series_read_row(f, "/state/t", i, t, 1)) ||
-	    (st = shcap_h5_series_read_row(f, "/state/x", i, x, 3 * ncoef)) ||
-	    (u && (st = shcap_h5_series_read_row(f, "/state/u", i, u, 3 * ncoef))) ||
-	    (h && (st = shcap_h5_series_read_row(f, "/state/h", i, h, 1))))
-		return st;
-	return 0;
+	return shcap_state_read_in(f, "/state", ncoef, i, t, x, u, h);
 }
 
 int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
@@ -38,55 +59,78 @@ int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
 	return 0;
 }
 
-int shcap_state_create(shcap_h5 *f, size_t ncoef, const struct shcap_scene *scene)
+int shcap_state_create_in(shcap_h5 *f, const char *g, size_t ncoef,
+                          const struct shcap_scene *scene, int with_uh)
 {
 	const char *tu = shcap_scene_units(scene, SHCAP_U_TIME);
 	const char *vu = shcap_scene_units(scene, SHCAP_U_VELOCITY);
 	size_t dims[2] = { 3, ncoef };
+	char p[SHCAP_STATE_PATHMAX];
 	int st;
 
-	if ((st = shcap_h5_mkgroup(f, "/state")) ||
-	    (st = shcap_h5_series_create(f, "/state/x", 2, dims, "a")) ||
-	    (st = shcap_h5_series_create(f, "/state/u", 2, dims, vu)) ||
-	    (st = shcap_h5_series_create(f, "/state/h", 0, NULL, tu)) ||
-	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, tu)) ||
-	    (st = shcap_h5_set_int(f, "/state", "complete", 0, NULL)))
+	if ((st = shcap_h5_mkgroup(f, g)) ||
+	    (st = shcap_h5_series_create(f, series(p, sizeof p, g, "x"), 2, dims, "a")) ||
+	    (with_uh && (st = shcap_h5_series_create(f, series(p, sizeof p, g, "u"), 2, dims, vu))) ||
+	    (with_uh && (st = shcap_h5_series_create(f, series(p, sizeof p, g, "h"), 0, NULL, tu))) ||
+	    (st = shcap_h5_series_create(f, series(p, sizeof p, g, "t"), 0, NULL, tu)) ||
+	    (st = shcap_h5_set_int(f, g, "complete", 0, NULL)))
 		return st;
 	return 0;
 }
 
-/* /state/t is appended last, so its length counts the complete states */
-int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
-                        const double *u, double h)
+int shcap_state_create(shcap_h5 *f, size_t ncoef, const struct shcap_scene *scene)
 {
+	return shcap_state_create_in(f, "/state", ncoef, scene, 1);
+}
+
+/* G/t is appended last, so its length counts the complete states */
+int shcap_state_append_in(shcap_h5 *f, const char *g, size_t ncoef, double t,
+                          const double *x, const double *u, double h)
+{
+	char p[SHCAP_STATE_PATHMAX];
 	int st;
 
-	if ((st = shcap_h5_series_append(f, "/state/x", x, 3 * ncoef)) ||
-	    (st = shcap_h5_series_append(f, "/state/u", u, 3 * ncoef)) ||
-	    (st = shcap_h5_series_append(f, "/state/h", &h, 1)) ||
-	    (st = shcap_h5_series_append(f, "/state/t", &t, 1)))
+	if ((st = shcap_h5_series_append(f, series(p, sizeof p, g, "x"), x, 3 * ncoef)) ||
+	    (u && (st = shcap_h5_series_append(f, series(p, sizeof p, g, "u"), u, 3 * ncoef))) ||
+	    (u && (st = shcap_h5_series_append(f, series(p, sizeof p, g, "h"), &h, 1))) ||
+	    (st = shcap_h5_series_append(f, series(p, sizeof p, g, "t"), &t, 1)))
 		return st;
 	return shcap_h5_flush(f);
 }
 
-/* Realign the series of a partial file on /state/t (a kill between appends). */
-int shcap_state_realign(shcap_h5 *f, size_t *n)
+int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
+                       const double *u, double h)
 {
-	const char *names[] = { "/state/x", "/state/u", "/state/h" };
-	int st = shcap_state_count(f, n);
+	return shcap_state_append_in(f, "/state", ncoef, t, x, u, h);
+}
+
+/* Realign the series of group g of a partial file on G/t (a kill between appends): the
+ * series it has of x, u and h. */
+int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n)
+{
+	const char *names[] = { "x", "u", "h" };
+	char p[SHCAP_STATE_PATHMAX];
+	int st = shcap_state_count_in(f, g, n), has[3];
 
 	for (int i = 0; i < 3 && !st; i++) {
 		size_t len;
-		if (!(st = shcap_h5_series_length(f, names[i], &len)) && len < *n)
+		has[i] = shcap_h5_has(f, series(p, sizeof p, g, names[i]));
+		if (has[i] && !(st = shcap_h5_series_length(f, p, &len)) && len < *n)
 			*n = len;
 	}
 	for (int i = 0; i < 3 && !st; i++)
-		st = shcap_h5_series_truncate(f, names[i], *n);
+		if (has[i])
+			st = shcap_h5_series_truncate(f, series(p, sizeof p, g, names[i]), *n);
 	if (!st)
-		st = shcap_h5_series_truncate(f, "/state/t", *n);
+		st = shcap_h5_series_truncate(f, series(p, sizeof p, g, "t"), *n);
 	if (!st && *n == 0)
 		st = shcap_error(SHCAP_EFORMAT, "no state to resume from");
 	return st;
+}
+
+int shcap_state_realign(shcap_h5 *f, size_t *n)
+{
+	return shcap_state_realign_in(f, "/state", n);
 }
 
 /* The time of the last complete state: /state/t is appended last (shcap_state_append). */

@@ -31,4 +31,17 @@ int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef);
  * one state, or damage); n the states left. SHCAP_EFORMAT when none is left. */
 int shcap_state_realign(shcap_h5 *f, size_t *n);
 
+/* The same for the states of any group G laid out as /state (G/t, G/x and, when with_uh
+ * or u is given, G/u and G/h): the companions of an error estimate (shcap(5) /estimate).
+ * _append_in with u NULL appends x and t only; _read_in reads u and h only when given. */
+#define SHCAP_STATE_PATHMAX 96
+int shcap_state_create_in(shcap_h5 *f, const char *g, size_t ncoef,
+                          const struct shcap_scene *scene, int with_uh);
+int shcap_state_append_in(shcap_h5 *f, const char *g, size_t ncoef, double t,
+                          const double *x, const double *u, double h);
+int shcap_state_count_in(shcap_h5 *f, const char *g, size_t *n);
+int shcap_state_read_in(shcap_h5 *f, const char *g, size_t ncoef, size_t i, double *t,
+                        double *x, double *u, double *h);
+int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n);
+
 #endif
