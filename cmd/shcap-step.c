@@ -26,7 +26,8 @@ static const char usage[] =
 	"                  [--bending KB [--spontaneous-curvature C0]]\n"
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
-	"                  [--max-volume-drift E] [--max-top-energy E] [--resume]\n"
+	"                  [--max-volume-drift E] [--max-top-energy E] [--estimate]\n"
+	"                  [--resume]\n"
 	"                  [-o file] [file]\n";
 
 static const char help[] =
@@ -60,6 +61,9 @@ static const char help[] =
 	"      --max-volume-drift=E stop when |V/V0 - 1| > E (default 1e-2)\n"
 	"      --max-top-energy=E   stop when the top two degrees hold more than E of the\n"
 	"                           shape's energy (default 1e-3)\n"
+	"      --estimate           also estimate the run's error in space and time (a\n"
+	"                           companion at degree max(4, p/2), about 1.2x the cost;\n"
+	"                           shcap-moments and shcap-lag report the errors)\n"
 	"      --resume             continue the unfinished run in FILE.partial (needs -o)\n"
 	"  -o, --output=FILE        write FILE (default -, standard output)\n"
 	"  -q, --quiet              no progress display\n"
@@ -69,7 +73,7 @@ static const char help[] =
 enum {
 	OPT_CA = 256, OPT_OMEGA, OPT_FLOW, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_LAMBDA,
 	OPT_T_END, OPT_PERIODS, OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME,
-	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0
+	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE
 };
 
 static const struct option longopts[] = {
@@ -91,6 +95,7 @@ static const struct option longopts[] = {
 	{ "threads", required_argument, NULL, OPT_THREADS },
 	{ "max-volume-drift", required_argument, NULL, OPT_DRIFT },
 	{ "max-top-energy", required_argument, NULL, OPT_TOP },
+	{ "estimate", no_argument, NULL, OPT_ESTIMATE },
 	{ "resume", no_argument, NULL, OPT_RESUME },
 	{ "output", required_argument, NULL, 'o' },
 	{ "quiet", no_argument, NULL, 'q' },
@@ -204,6 +209,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_THREADS: tool_parse_int("--threads", optarg, 1, 1024, &o->threads); break;
 		case OPT_DRIFT: scene_number("max_volume_drift", &p->limits.max_volume_drift); break;
 		case OPT_TOP: scene_number("max_top_energy", &p->limits.max_top_energy); break;
+		case OPT_ESTIMATE: p->estimate = 1; break;
 		case OPT_RESUME: o->resume = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'q': tool_quiet = 1; break;
@@ -329,6 +335,12 @@ int main(int argc, char **argv)
 	if (st)
 		tool_die(st, o.out, NULL);
 	tool_commit(out);
+	if (o.par.estimate && strcmp(rep.estimate_status, "complete"))
+		fprintf(stderr, "%s: %s: warning: no error estimate: %s\n", tool_name, o.out,
+		        rep.estimate_status);
+	else if (o.par.estimate)
+		tool_note("%s: error estimate: companion %ld steps, %ld evaluations, %.1f s",
+		          o.out, rep.estimate_steps, rep.estimate_evals, rep.estimate_seconds);
 	tool_note("%s: t = %g reached in %ld steps (%ld rejected), %ld evaluations, %.1f s; "
 	          "terms: %s", o.out, rep.t, rep.stats.steps, rep.stats.rejected,
 	          rep.stats.rhs_evals, rep.wall_seconds, rep.terms);

@@ -34,7 +34,7 @@ double shcap_estimate_space_factor(int p, int pc, const double *u)
 
 	if (!(tc > 0))
 		return tp > 0 ? 1 : 0;
-	return fmin(1, sqrt(tp / tc));
+	return fmin(1, pow(tp / tc, SHCAP_ESTIMATE_BETA));
 }
 
 double shcap_estimate_error(double q, double q_space, double q_time, double factor)

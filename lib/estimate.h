@@ -4,14 +4,15 @@
  * through the same scene, tolerance and output times. Its error is close to its
  * difference from the run's, and the run's error at degree p is that difference scaled
  * by how far the run's spectrum has fallen between the two degrees:
- *     e_space(Q) = F |Q_p - Q_pc|,   F = min(1, sqrt(tau_p / tau_pc)),
+ *     e_space(Q) = F |Q_p - Q_pc|,   F = min(1, (tau_p / tau_pc)^beta),
  * tau_k the norm of the run's velocity coefficients of degrees k - 1 and k (pairs of
- * degrees, as odd and even degrees decay at different rates). The plain ratio
- * tau_p/tau_pc (the extrapolation of a geometric decay) understated the errors of the
- * convergence study by up to 2.3x, as the quantities' errors decay more slowly than the
- * velocity's spectrum (0.6 against 0.53 per degree); its square root, between that
- * and no decay at all (F = 1, the companion's own error), is the margin measured there
- * (share/studies/convergence).
+ * degrees, as odd and even degrees decay at different rates). beta = 1 would be the
+ * extrapolation of a geometric decay at the velocity's rate; the quantities' errors
+ * decay more slowly, and on the paper's central scene (p 6..16, companions at p/2) it
+ * understated the phase lag's error by up to 2x (p 10) where beta = 1/2 overstated
+ * D_peak's by up to 31x (p 12); beta = 3/4 kept every error there within 0.9x..14x of
+ * its estimate. That calibration is checked on the other scenes of
+ * share/studies/convergence, which did not set it.
  *
  * Time. The stepper adds the error estimate of every accepted step (the difference of
  * its embedded pair, or of the last two extrapolation entries) to a running sum G(t)
@@ -23,6 +24,7 @@
 #define SHCAP_ESTIMATE_H
 
 #define SHCAP_ESTIMATE_PMIN 6 /* the lowest degree with a companion (pc = 4) */
+#define SHCAP_ESTIMATE_BETA 0.75 /* the power of the spectrum's fall (above) */
 
 /* The companion's degree for a run of degree p: max(4, ceil(p/2)) (a cost of about
  * 0.15 of the run's, as a run costs about p^3), or -1 when p < SHCAP_ESTIMATE_PMIN. */

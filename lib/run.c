@@ -10,6 +10,7 @@
 #include <omp.h>
 #endif
 
+#include "estimate.h"
 #include "membrane.h"
 #include "run.h"
 #include "state.h"
@@ -92,26 +93,265 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	return shcap_h5_flush(f);
 }
 
-/* Start: a fresh run writes the scene and state 0; a resumed one reads its last state. */
-static int start(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_params *par,
-                 int resume, shcap_capsule *cap, double *t, double *x, double *u,
-                 double *h, size_t *n)
+/* A capsule marched through the output times of the run, its states appended to a
+ * group laid out as /state: the run itself, or the companion of its estimate. */
+struct leg {
+	shcap_h5 *f;
+	const char *group;
+	const shcap_mesh *mesh;
+	shcap_capsule *cap;
+	shcap_stepper *stp;
+	double *x, *u, t, h;
+	size_t n;            /* states stored */
+	double t_stored;     /* time of the last one */
+	double *g, *xg;      /* with an estimate, the run's leg: the step errors' sum, x + g */
+	int pc;              /* and the companion's degree */
+};
+
+static void leg_free(struct leg *L)
 {
+	shcap_stepper_free(L->stp);
+	shcap_capsule_free(L->cap);
+	free(L->x);
+	free(L->g);
+}
+
+/* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
+static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_mesh *m,
+                     const struct shcap_run_params *par,
+                     const struct shcap_stepper_limits *limits)
+{
+	size_t nc = m->ncoef;
+	int st;
+
+	memset(L, 0, sizeof *L);
+	L->f = f, L->group = group, L->mesh = m;
+	if (!(L->x = malloc(6 * nc * sizeof *L->x)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for the state");
+	L->u = L->x + 3 * nc;
+	if (!(L->cap = shcap_capsule_alloc(m->p, m->q, m->ref, &par->scene)))
+		return SHCAP_EINVAL;
+	if ((st = shcap_capsule_set_quad_tol(L->cap, par->quad_tol)) ||
+	    (st = shcap_capsule_set_solve_tol(L->cap, shcap_run_solve_tol(par->tol))))
+		return st;
+	if (!(L->stp = shcap_stepper_alloc(L->cap, par->method, par->tol, limits)))
+		return SHCAP_EINVAL;
+	shcap_stepper_set_volume0(L->stp, shcap_capsule_volume(L->cap, m->x0));
+	return 0;
+}
+
+/* ---- the time part of an estimate: x + g and the space factor at every output ---- */
+
+static const char *const EST = "/estimate", *const EST_TIME = "/estimate/time",
+                  *const EST_SPACE = "/estimate/space", *const EST_F = "/estimate/space_factor";
+
+static int estimate_append(struct leg *L)
+{
+	size_t nc = 3 * L->mesh->ncoef;
+	double F = shcap_estimate_space_factor(L->mesh->p, L->pc, L->u);
+	int st;
+
+	for (size_t i = 0; i < nc; i++)
+		L->xg[i] = L->x[i] + L->g[i];
+	if ((st = shcap_h5_series_append(L->f, EST_F, &F, 1)))
+		return st;
+	return shcap_state_append_in(L->f, EST_TIME, L->mesh->ncoef, L->t, L->xg, NULL, 0);
+}
+
+static int estimate_create(struct leg *L, const struct shcap_run_params *par)
+{
+	char method[160];
+	int st;
+
+	snprintf(method, sizeof method, "companion at degree %d, its difference scaled by "
+	         "sqrt(tau_p/tau_pc); accumulated step error estimates", L->pc);
+	if ((st = shcap_h5_mkgroup(L->f, EST)) ||
+	    (st = shcap_h5_set_string(L->f, EST, "method", method)) ||
+	    (st = shcap_h5_set_int(L->f, EST, "space_degree", L->pc, NULL)) ||
+	    (st = shcap_h5_set_int(L->f, EST, "complete", 0, NULL)) ||
+	    (st = shcap_h5_set_string(L->f, EST, "status", "running")) ||
+	    (st = shcap_state_create_in(L->f, EST_TIME, L->mesh->ncoef, &par->scene, 0)) ||
+	    (st = shcap_h5_series_create(L->f, EST_F, 0, NULL, "1")))
+		return st;
+	return 0;
+}
+
+/* The run's leg with an estimate: g and x + g; the companion's degree. */
+static int estimate_alloc(struct leg *L)
+{
+	size_t nc = 3 * L->mesh->ncoef;
+
+	if ((L->pc = shcap_estimate_degree(L->mesh->p)) < 0)
+		return shcap_error(SHCAP_EINVAL, "--estimate needs a degree p >= %d (the companion "
+		                   "is at degree max(4, p/2)), the mesh has p = %d",
+		                   SHCAP_ESTIMATE_PMIN, L->mesh->p);
+	if (!(L->g = calloc(2 * nc, sizeof *L->g)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for the error estimate");
+	L->xg = L->g + nc;
+	shcap_stepper_set_error_sum(L->stp, L->g);
+	return 0;
+}
+
+/* A resumed run with an estimate: the run's states and the estimate's series cut to
+ * the n they share; x + g of the last one in L->xg. */
+static int estimate_resume(struct leg *L, size_t *n)
+{
+	size_t nt, nf;
+	double t;
+	int st;
+
+	if (!shcap_h5_has(L->f, EST_TIME))
+		return shcap_error(SHCAP_EINVAL, "--resume --estimate: the run has no estimate "
+		                   "(resume it without --estimate)");
+	if ((st = shcap_state_realign_in(L->f, EST_TIME, &nt)) ||
+	    (st = shcap_h5_series_length(L->f, EST_F, &nf)))
+		return st;
+	*n = nt < *n ? nt : *n;
+	*n = nf < *n ? nf : *n;
+	if ((st = shcap_h5_series_truncate(L->f, EST_F, *n)) ||
+	    (st = shcap_state_truncate_in(L->f, EST_TIME, *n)) ||
+	    (st = shcap_state_truncate_in(L->f, "/state", *n)))
+		return st;
+	return shcap_state_read_in(L->f, EST_TIME, L->mesh->ncoef, *n - 1, &t, L->xg, NULL, NULL);
+}
+
+/* Start: a fresh run writes the scene and state 0; a resumed one reads its last state. */
+static int start(struct leg *L, const struct shcap_run_params *par, int resume)
+{
+	shcap_h5 *f = L->f;
+	const shcap_mesh *mesh = L->mesh;
 	int st;
 
 	if (!resume) {
-		memcpy(x, mesh->x0, 3 * mesh->ncoef * sizeof *x);
-		*t = 0, *h = 0, *n = 1;
-		if ((st = shcap_scene_write(f, par)) || (st = shcap_state_create(f, mesh->ncoef, &par->scene)) ||
-		    (st = shcap_capsule_velocity(cap, 0, x, u)))
+		memcpy(L->x, mesh->x0, 3 * mesh->ncoef * sizeof *L->x);
+		L->t = 0, L->h = 0, L->n = 1;
+		if ((st = shcap_scene_write(f, par)) ||
+		    (st = shcap_state_create(f, mesh->ncoef, &par->scene)) ||
+		    (st = shcap_capsule_velocity(L->cap, 0, L->x, L->u)) ||
+		    (st = shcap_state_append(f, mesh->ncoef, 0, L->x, L->u, 0)))
 			return st;
-		return shcap_state_append(f, mesh->ncoef, 0, x, u, 0);
+		return L->g ? (st = estimate_create(L, par)) ? st : estimate_append(L) : 0;
 	}
-	if ((st = shcap_run_check_resume(f, par)) || (st = shcap_state_realign(f, n)))
+	if (!L->g && shcap_h5_has(f, EST))
+		return shcap_error(SHCAP_EINVAL, "--resume: the run has an estimate (/estimate): "
+		                   "resume it with --estimate");
+	if ((st = shcap_run_check_resume(f, par)) || (st = shcap_state_realign(f, &L->n)))
 		return st;
-	if ((st = shcap_scene_write_resumed(f, par)))
+	if (L->g && (st = estimate_resume(L, &L->n)))
 		return st;
-	return shcap_state_read(f, mesh->ncoef, *n - 1, t, x, NULL, h);
+	if ((st = shcap_scene_write_resumed(f, par)) ||
+	    (st = shcap_state_read(f, mesh->ncoef, L->n - 1, &L->t, L->x, NULL, &L->h)))
+		return st;
+	if (L->g)
+		for (size_t i = 0; i < 3 * mesh->ncoef; i++)
+			L->g[i] = L->xg[i] - L->x[i];
+	return 0;
+}
+
+/* The companion's start: its group's first state, or its last one when resumed. */
+static int start_companion(struct leg *L, const struct shcap_run_params *par)
+{
+	const shcap_mesh *m = L->mesh;
+	int st;
+
+	if (shcap_h5_has(L->f, L->group)) {
+		if ((st = shcap_state_realign_in(L->f, L->group, &L->n)))
+			return st;
+		return shcap_state_read_in(L->f, L->group, m->ncoef, L->n - 1, &L->t, L->x, NULL,
+		                           &L->h);
+	}
+	memcpy(L->x, m->x0, 3 * m->ncoef * sizeof *L->x);
+	L->t = 0, L->h = 0, L->n = 1;
+	if ((st = shcap_state_create_in(L->f, L->group, m->ncoef, &par->scene, 1)) ||
+	    (st = shcap_capsule_velocity(L->cap, 0, L->x, L->u)))
+		return st;
+	return shcap_state_append_in(L->f, L->group, m->ncoef, 0, L->x, L->u, 0);
+}
+
+/* March from the leg's last state to t_end: outputs at k dt_out (computed, not
+ * accumulated) and at t_end, each appended to the leg's group. */
+static int march(struct leg *L, const struct shcap_run_params *par,
+                 volatile sig_atomic_t *stop)
+{
+	size_t nc = L->mesh->ncoef;
+	int st = 0;
+
+	L->t_stored = L->t;
+	for (size_t k = L->n; !st; k++) {
+		double t1 = k * par->dt_out;
+		/* an output within rounding of the end is the end (3 x 0.3 < 0.9) */
+		if (t1 > par->t_end - 1e-9 * par->dt_out)
+			t1 = par->t_end;
+		if (L->t >= par->t_end)
+			break;
+		if (t1 <= L->t)
+			continue;
+		if ((st = shcap_stepper_advance(L->stp, &L->t, t1, L->x, &L->h, stop)) ||
+		    (st = shcap_capsule_velocity(L->cap, L->t, L->x, L->u)) ||
+		    (st = shcap_state_append_in(L->f, L->group, nc, L->t, L->x, L->u, L->h)) ||
+		    (L->g && (st = estimate_append(L))))
+			break;
+		L->n++;
+		L->t_stored = L->t;
+	}
+	return st;
+}
+
+/* The companion of the estimate: the mesh at degree pc, the same scene, tolerance and
+ * outputs, no top-degree limit (a low degree piles energy there by design; its volume
+ * drift still stops it). Records its outcome in /estimate. A companion that stops
+ * leaves the run complete and the estimate incomplete (@complete 0, @status why). */
+static int run_companion(shcap_h5 *f, const shcap_mesh *mesh, int pc,
+                         const struct shcap_run_params *par, volatile sig_atomic_t *stop,
+                         struct shcap_run_report *report)
+{
+	struct shcap_stepper_limits lim = par->limits;
+	shcap_mesh *mc = NULL;
+	struct leg L = { 0 };
+	double t0 = now();
+	char status[600] = "complete";
+	int st;
+
+	lim.max_top_energy = INFINITY;
+	if (!(st = shcap_mesh_resize(mesh, pc, &mc)) &&
+	    !(st = leg_alloc(&L, f, EST_SPACE, mc, par, &lim)) &&
+	    !(st = start_companion(&L, par)))
+		st = march(&L, par, stop);
+	if (L.stp) {
+		report->estimate_steps = shcap_stepper_stats(L.stp)->steps;
+		report->estimate_evals = shcap_stepper_stats(L.stp)->rhs_evals;
+	}
+	report->estimate_seconds = now() - t0;
+	if (st)
+		snprintf(status, sizeof status, "companion at degree %d: %s: %s", pc,
+		         shcap_strerror(st), shcap_errmsg());
+	snprintf(report->estimate_status, sizeof report->estimate_status, "%s", status);
+	leg_free(&L);
+	shcap_mesh_free(mc);
+	/* an interrupted companion resumes; any other stop is the estimate's outcome */
+	if (st == SHCAP_EINTR)
+		return st;
+	if ((st = shcap_h5_set_int(f, EST, "complete", strcmp(status, "complete") ? 0 : 1, NULL)) ||
+	    (st = shcap_h5_set_string(f, EST, "status", status)) ||
+	    (st = shcap_h5_set_double(f, EST, "seconds", report->estimate_seconds, "s")) ||
+	    (st = shcap_h5_set_int(f, EST, "steps", report->estimate_steps, NULL)) ||
+	    (st = shcap_h5_set_int(f, EST, "rhs_evals", report->estimate_evals, NULL)))
+		return st;
+	return shcap_h5_flush(f);
+}
+
+static void report_leg(const struct leg *L, struct shcap_run_report *report)
+{
+	report->stats = L->stp ? *shcap_stepper_stats(L->stp) : report->stats;
+	if (L->cap) {
+		report->quad_levels = shcap_capsule_quad_levels(L->cap, report->quad_degree,
+		                                                report->quad_evals);
+		snprintf(report->terms, sizeof report->terms, "%s", shcap_capsule_terms(L->cap));
+		shcap_capsule_solve_iterations(L->cap, &report->solves, &report->iterations,
+		                               &report->iterations_max);
+	}
+	report->t = L->t_stored;
+	report->outputs = L->n;
 }
 
 int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
@@ -120,11 +360,8 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
                       void (*progress)(void *, double, const struct shcap_stepper_stats *),
                       void *ctx, struct shcap_run_report *report)
 {
-	size_t nc = mesh->ncoef, n = 0, k;
-	double *x = malloc(6 * nc * sizeof *x), *u = x + 3 * nc, t = 0, h = 0, t0 = now();
-	double t_stored = 0;
-	shcap_capsule *cap = NULL;
-	shcap_stepper *stp = NULL;
+	double t0 = now();
+	struct leg L;
 	int st;
 	char status[600];
 
@@ -134,66 +371,29 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 #else
 	report->threads = 1;
 #endif
-	if (!x)
-		return shcap_error(SHCAP_ENOMEM, "no memory for the state");
-	cap = shcap_capsule_alloc(mesh->p, mesh->q, mesh->ref, &par->scene);
-	if (cap && ((st = shcap_capsule_set_quad_tol(cap, par->quad_tol)) ||
-	            (st = shcap_capsule_set_solve_tol(cap, shcap_run_solve_tol(par->tol)))))
-		goto done;
-	stp = cap ? shcap_stepper_alloc(cap, par->method, par->tol, &par->limits) : NULL;
-	if (!stp) {
-		st = SHCAP_EINVAL;
-		goto done;
+	if (!(st = leg_alloc(&L, f, "/state", mesh, par, &par->limits))) {
+		shcap_stepper_set_progress(L.stp, progress, ctx);
+		if (!par->estimate || !(st = estimate_alloc(&L)))
+			if (!(st = start(&L, par, resume)))
+				st = march(&L, par, stop);
 	}
-	shcap_stepper_set_progress(stp, progress, ctx);
-	shcap_stepper_set_volume0(stp, shcap_capsule_volume(cap, mesh->x0));
-	if ((st = start(f, mesh, par, resume, cap, &t, x, u, &h, &n)))
-		goto done;
-	t_stored = t;
-	/* outputs at k dt_out (computed, not accumulated) and at t_end */
-	for (k = n; !st; k++) {
-		double t1 = k * par->dt_out;
-		/* an output within rounding of the end is the end (3 x 0.3 < 0.9) */
-		if (t1 > par->t_end - 1e-9 * par->dt_out)
-			t1 = par->t_end;
-		if (t >= par->t_end)
-			break;
-		if (t1 <= t)
-			continue;
-		st = shcap_stepper_advance(stp, &t, t1, x, &h, stop);
-		if (st)
-			break;
-		if ((st = shcap_capsule_velocity(cap, t, x, u)) ||
-		    (st = shcap_state_append(f, nc, t, x, u, h)))
-			break;
-		n++;
-		t_stored = t;
-	}
-done:
-	report->stats = stp ? *shcap_stepper_stats(stp) : report->stats;
-	if (cap) {
-		report->quad_levels = shcap_capsule_quad_levels(cap, report->quad_degree,
-		                                                report->quad_evals);
-		snprintf(report->terms, sizeof report->terms, "%s", shcap_capsule_terms(cap));
-		shcap_capsule_solve_iterations(cap, &report->solves, &report->iterations,
-		                               &report->iterations_max);
-	}
+	report_leg(&L, report);
+	if (!st && par->estimate)
+		st = run_companion(f, mesh, L.pc, par, stop, report);
+	else if (L.g && L.n > 0 && st != SHCAP_EINTR) /* not resumable: the estimate says so */
+		shcap_h5_set_string(f, EST, "status", "not made: the run stopped");
 	report->wall_seconds = now() - t0;
-	report->t = t_stored;
-	report->outputs = n;
 	if (!st)
 		snprintf(status, sizeof status, "complete");
 	else
 		snprintf(status, sizeof status, "%s: %s", shcap_strerror(st), shcap_errmsg());
-	if (n > 0) {
+	if (L.n > 0) {
 		int s2 = write_record(f, &par->scene, report, status);
 		if (!st && !s2)
 			s2 = shcap_h5_set_int(f, "/state", "complete", 1, NULL);
 		if (!st)
 			st = s2;
 	}
-	shcap_stepper_free(stp);
-	shcap_capsule_free(cap);
-	free(x);
+	leg_free(&L);
 	return st;
 }

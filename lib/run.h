@@ -32,6 +32,11 @@ struct shcap_run_report {
 	long solves;         /* integral-equation solves (lambda != 1), GMRES iterations */
 	long iterations;     /* in all and the most in one solve; 0 for lambda = 1 */
 	int iterations_max;
+	/* with an estimate (par->estimate): the companion's steps, evaluations, wall time
+	 * (in wall_seconds too) and outcome ("complete" or why not) */
+	long estimate_steps, estimate_evals;
+	double estimate_seconds;
+	char estimate_status[600];
 };
 
 /* The relative residual to which a run solves the integral equation of a viscosity

@@ -54,6 +54,8 @@ struct shcap_run_params {
 	double quad_tol;    /* quadrature tolerance of the single layer (capsule.h) */
 	int method;         /* enum shcap_method */
 	struct shcap_stepper_limits limits;
+	int estimate;       /* shcap-step --estimate: also write /estimate (estimate.h); a
+	                       choice of the run, not part of /scene */
 };
 
 /* The largest final time, and the most states a run may store (14 GB at p = 16). */

@@ -104,25 +104,45 @@ int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
 	return shcap_state_append_in(f, "/state", ncoef, t, x, u, h);
 }
 
-/* Realign the series of group g of a partial file on G/t (a kill between appends): the
- * series it has of x, u and h. */
+/* The series G/x, G/u, G/h that exist, in has[3]. */
+static const char *const state_series[] = { "x", "u", "h" };
+
+static void series_present(shcap_h5 *f, const char *g, int has[3])
+{
+	char p[SHCAP_STATE_PATHMAX];
+
+	for (int i = 0; i < 3; i++)
+		has[i] = shcap_h5_has(f, series(p, sizeof p, g, state_series[i]));
+}
+
+int shcap_state_truncate_in(shcap_h5 *f, const char *g, size_t n)
+{
+	char p[SHCAP_STATE_PATHMAX];
+	int has[3], st = 0;
+
+	series_present(f, g, has);
+	for (int i = 0; i < 3 && !st; i++)
+		if (has[i])
+			st = shcap_h5_series_truncate(f, series(p, sizeof p, g, state_series[i]), n);
+	return st ? st : shcap_h5_series_truncate(f, series(p, sizeof p, g, "t"), n);
+}
+
+/* Realign the series of group g of a partial file on the shortest (a kill between
+ * appends). */
 int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n)
 {
-	const char *names[] = { "x", "u", "h" };
 	char p[SHCAP_STATE_PATHMAX];
 	int st = shcap_state_count_in(f, g, n), has[3];
 
+	series_present(f, g, has);
 	for (int i = 0; i < 3 && !st; i++) {
 		size_t len;
-		has[i] = shcap_h5_has(f, series(p, sizeof p, g, names[i]));
-		if (has[i] && !(st = shcap_h5_series_length(f, p, &len)) && len < *n)
+		if (has[i] && !(st = shcap_h5_series_length(f, series(p, sizeof p, g, state_series[i]),
+		                                              &len)) && len < *n)
 			*n = len;
 	}
-	for (int i = 0; i < 3 && !st; i++)
-		if (has[i])
-			st = shcap_h5_series_truncate(f, series(p, sizeof p, g, names[i]), *n);
 	if (!st)
-		st = shcap_h5_series_truncate(f, series(p, sizeof p, g, "t"), *n);
+		st = shcap_state_truncate_in(f, g, *n);
 	if (!st && *n == 0)
 		st = shcap_error(SHCAP_EFORMAT, "no state to resume from");
 	return st;

@@ -43,5 +43,7 @@ int shcap_state_count_in(shcap_h5 *f, const char *g, size_t *n);
 int shcap_state_read_in(shcap_h5 *f, const char *g, size_t ncoef, size_t i, double *t,
                         double *x, double *u, double *h);
 int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n);
+/* Cut every series of group g to its first n states. */
+int shcap_state_truncate_in(shcap_h5 *f, const char *g, size_t n);
 
 #endif

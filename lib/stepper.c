@@ -38,6 +38,7 @@ struct shcap_stepper {
 	double *table;            /* imex: extrapolation table, (order + 1) x n */
 	void (*progress)(void *, double, const struct shcap_stepper_stats *);
 	void *progress_ctx;
+	double *err_sum;          /* n: the accepted steps' error estimates added up, or NULL */
 };
 
 int shcap_stepper_method_parse(const char *name)
@@ -154,6 +155,18 @@ const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st)
 	return &st->stats;
 }
 
+void shcap_stepper_set_error_sum(shcap_stepper *st, double *g)
+{
+	st->err_sum = g;
+}
+
+/* g += a - b over the state, for an accepted step's error estimate. */
+static void add_error(shcap_stepper *st, const double *a, const double *b)
+{
+	for (size_t i = 0; i < st->n; i++)
+		st->err_sum[i] += b ? a[i] - b[i] : a[i];
+}
+
 void shcap_stepper_set_progress(shcap_stepper *st,
                                 void (*fn)(void *, double, const struct shcap_stepper_stats *),
                                 void *ctx)
@@ -227,6 +240,8 @@ static int advance_gsl(shcap_stepper *st, double *t, double t1, double *x, doubl
 		if (*t < t1 && t1 - *t <= 1e-12 * fmax(1, fabs(t1)))
 			*t = t1;
 		r = check_step(st, t_old, t, x, *t - t_old);
+		if (!r && st->err_sum) /* the embedded pair's difference of the accepted step */
+			add_error(st, st->evo->yerr, NULL);
 		if (*t >= t1) /* the last step was clipped to land on t1: keep the pace */
 			*h = fmax(*h, h_old);
 		if (!r && stop && *stop)
@@ -341,6 +356,11 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 		*h = fmax(dt * fac, dt < *h ? *h : 0);
 		have_k0 = 0;
 		r = check_step(st, t_old, t, x, dt);
+		/* T_{k,k-1} - T_{k,k}: the error of the order k-1 entry, an upper estimate of the
+		 * accepted one's (the table is intact until the next step) */
+		if (!r && st->err_sum)
+			add_error(st, st->table + (st->order - 2) * st->n,
+			          st->table + (st->order - 1) * st->n);
 		if (!r && stop && *stop)
 			r = shcap_error(SHCAP_EINTR, "interrupted at t = %.6g", *t);
 	}

@@ -67,6 +67,12 @@ int shcap_stepper_advance(shcap_stepper *st, double *t, double t1, double *x, do
 void shcap_stepper_set_volume0(shcap_stepper *st, double volume0);
 
 const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st);
+/* Optional: add the error estimate of every accepted step (the difference of the
+ * embedded pair of the explicit methods; of the last two extrapolation entries,
+ * T_{k,k-1} - T_{k,k}, of the imex methods: an upper estimate) to g (3 x (p+1)^2, not
+ * owned), a running sum of the local errors: the time part of an error estimate
+ * (estimate.h). NULL (the default) adds nothing. */
+void shcap_stepper_set_error_sum(shcap_stepper *st, double *g);
 /* Optional callback after each accepted step (progress display). */
 void shcap_stepper_set_progress(shcap_stepper *st,
                                 void (*fn)(void *ctx, double t,
