@@ -11,6 +11,7 @@
 #include <omp.h>
 #endif
 
+#include "estimate.h"
 #include "h5io.h"
 #include "membrane.h"
 #include "mesh.h"
@@ -280,6 +281,10 @@ static shcap_h5 *open_files(struct options *o, int argc, char **argv, shcap_mesh
 	if ((st = shcap_mesh_read(in ? in : out, mesh)))
 		tool_die(st, in ? shcap_h5_name(in) : o->out, NULL);
 	o->par.height = (*mesh)->height;
+	if (o->par.estimate && shcap_estimate_degree((*mesh)->p) < 0)
+		tool_refuse(in ? shcap_h5_name(in) : o->out, "--estimate needs a mesh of degree p "
+		            ">= %d (its companion is at max(4, p/2)); this one has p = %d",
+		            SHCAP_ESTIMATE_PMIN, (*mesh)->p);
 	if ((st = shcap_scene_check(&o->par)))
 		tool_die(SHCAP_EFORMAT, in ? shcap_h5_name(in) : o->out, NULL);
 	/* refuse a mismatched resume before the history records it: options that contradict

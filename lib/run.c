@@ -25,6 +25,11 @@ int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par)
 	if ((st = shcap_scene_read(f, &stored)) || (st = shcap_scene_compare(par, &stored)) ||
 	    (st = shcap_state_last_time(f, &t_last)))
 		return st;
+	/* an estimate is part of the run: its series must go on with the states */
+	if (shcap_h5_has(f, "/estimate") != (par->estimate != 0))
+		return shcap_error(SHCAP_EINVAL, par->estimate
+		                   ? "--resume --estimate: the run has no estimate (resume it without --estimate)"
+		                   : "--resume: the run has an estimate (/estimate): resume it with --estimate");
 	/* the states past the new end would stay, contradicting /scene@t_end */
 	if (par->t_end < t_last)
 		return shcap_error(SHCAP_EINVAL, "--resume: --t-end %g is before the last stored "
@@ -200,9 +205,6 @@ static int estimate_resume(struct leg *L, size_t *n)
 	double t;
 	int st;
 
-	if (!shcap_h5_has(L->f, EST_TIME))
-		return shcap_error(SHCAP_EINVAL, "--resume --estimate: the run has no estimate "
-		                   "(resume it without --estimate)");
 	if ((st = shcap_state_realign_in(L->f, EST_TIME, &nt)) ||
 	    (st = shcap_h5_series_length(L->f, EST_F, &nf)))
 		return st;
@@ -232,9 +234,6 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 			return st;
 		return L->g ? (st = estimate_create(L, par)) ? st : estimate_append(L) : 0;
 	}
-	if (!L->g && shcap_h5_has(f, EST))
-		return shcap_error(SHCAP_EINVAL, "--resume: the run has an estimate (/estimate): "
-		                   "resume it with --estimate");
 	if ((st = shcap_run_check_resume(f, par)) || (st = shcap_state_realign(f, &L->n)))
 		return st;
 	if (L->g && (st = estimate_resume(L, &L->n)))

@@ -15,7 +15,8 @@
 #include "stepper.h"
 
 /* For --resume: 0 when f's /scene agrees with par in everything but t_end
- * (shcap_scene_compare) and par->t_end is not before the last stored state; else
+ * (shcap_scene_compare), par->t_end is not before the last stored state and f has an
+ * /estimate exactly when par->estimate asks for one; else
  * SHCAP_EINVAL saying what differs, or another status when f cannot be read. */
 int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par);
 

@@ -43,12 +43,13 @@ SLURM_EXTRA     ?=
 
 # $(call kv,KEY,NAME): the value of KEY in a case name.
 kv        = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
-# Options of shcap-mesh and shcap-step for a case name.
+# Options of shcap-mesh and shcap-step for a case name; ESTIMATE=1 adds --estimate to
+# every run (the convergence study validates the estimate).
 mesh_args = -p $(call kv,p,$(1)) --height $(if $(filter inf,$(call kv,h,$(1))),2,$(call kv,h,$(1)))
 step_args = --ca $(call kv,ca,$(1)) \
   $(if $(filter 0,$(call kv,om,$(1))),--t-end $(call kv,te,$(1)),--omega $(call kv,om,$(1)) --periods $(call kv,n,$(1))) \
   --tol $(call kv,tol,$(1)) --method $(call kv,m,$(1)) $(if $(filter inf,$(call kv,h,$(1))),--no-wall) \
-  $(if $(call kv,lam,$(1)),--lambda $(call kv,lam,$(1)))
+  $(if $(call kv,lam,$(1)),--lambda $(call kv,lam,$(1))) $(if $(filter 1,$(ESTIMATE)),--estimate)
 # $(call case,CA,OMEGA,H,P,TOL,METHOD,PERIODS,TEND[,LAMBDA]): a case name (TEND only for
 # OMEGA 0; LAMBDA empty or 1: no lam key, the name of the same run before lambda existed).
 # (No key is the start of another: kv picks a key's pair by that prefix.)

@@ -27,6 +27,9 @@ NPER = 3
 SKIP = 1
 REF_P   ?= 20
 REF_TOL ?= 1e-8
+# Every run estimates its own error (shcap-step --estimate), checked against the
+# reference's difference: results/estimate.tsv, estimate-vs-true.png.
+ESTIMATE ?= 1
 
 # $(call c,P,TOL,METHOD)
 c    = $(call case,$(CA),$(OM),$(H),$(1),$(2),$(3),$(NPER),)
@@ -39,9 +42,24 @@ TIME  = $(foreach t,$(call tols,1,6),$(call c,12,$(t),imex4) $(call c,12,$(t),rk
         $(foreach t,$(call tols,1,4),$(call c,12,$(t),imex2))
 FRONT = $(foreach p,6 8 10,$(foreach t,$(call tols,1,5),$(call c,$(p),$(t),imex4))) \
         $(foreach t,$(call tols,2,4),$(call c,16,$(t),imex4))
-CASES = $(sort $(SPACE) $(TIME) $(FRONT))
+CENTRAL = $(sort $(SPACE) $(TIME) $(FRONT))
+# Scenes off the central one, for the estimate's validation only (not in the
+# recommendations): Ca 0.03 and 0.6, H 1.5 and lambda = 5 (SCENE CA:H:LAMBDA), imex4 at
+# p 8, 12, 16, tol 1e-5 and p 12, tol 1e-3, each against its own reference at p 20,
+# tol 1e-7 (lambda 5, three times dearer: p 16 is its reference and not a case).
+OFF_SCENES = 0.03:2:1 0.6:2:1 0.15:1.5:1 0.15:2:5
+OFF_TOL    = 1e-7
+sc   = $(word $(2),$(subst :, ,$(1)))
+oc   = $(call case,$(call sc,$(1),1),$(OM),$(call sc,$(1),2),$(2),$(3),imex4,$(NPER),,$(call sc,$(1),3))
+oref_p = $(if $(filter 1,$(call sc,$(1),3)),$(REF_P),16)
+OFF_REFS  = $(foreach s,$(OFF_SCENES),$(call oc,$(s),$(call oref_p,$(s)),$(OFF_TOL)))
+OFF_CASES = $(foreach s,$(OFF_SCENES),$(call oc,$(s),12,1e-3) \
+              $(foreach p,$(filter-out $(call oref_p,$(s)),8 12 16),$(call oc,$(s),$(p),1e-5)))
+# The reference of a case: the central REF, or its scene's.
+refof = $(if $(filter $(1),$(CENTRAL)),$(REF),$(call case,$(call kv,ca,$(1)),$(OM),$(call kv,h,$(1)),$(if $(call kv,lam,$(1)),16,$(REF_P)),$(OFF_TOL),imex4,$(NPER),,$(or $(call kv,lam,$(1)),1)))
+CASES = $(CENTRAL) $(OFF_CASES)
 ROWS  = $(CASES:%=$(OUT)/row/%.tsv)
-SLURM_TARGETS = $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/mom/%.h5)
+SLURM_TARGETS = $(OUT)/run/$(REF).h5 $(OFF_REFS:%=$(OUT)/run/%.h5) $(CASES:%=$(OUT)/mom/%.h5)
 
 
 .PHONY: rows cases all results space time front runs tables figures report clean distclean list FORCE
@@ -55,33 +73,44 @@ rows: $(ROWS)
 space: $(SPACE:%=$(OUT)/row/%.tsv)
 time:  $(TIME:%=$(OUT)/row/%.tsv)
 front: $(FRONT:%=$(OUT)/row/%.tsv)
-runs:  $(OUT)/run/$(REF).h5 $(CASES:%=$(OUT)/run/%.h5)
+runs:  $(OUT)/run/$(REF).h5 $(OFF_REFS:%=$(OUT)/run/%.h5) $(CASES:%=$(OUT)/run/%.h5)
 # The cases without the reference, cheapest degrees first.
 cases: $(foreach p,6 8 10 12 16,$(filter %.h5,$(foreach c,$(CASES),$(if $(filter p$(p),$(subst _, ,$(c))),$(OUT)/mom/$(c).h5))))
-tables: $(RESULTS)/convergence.tsv $(RESULTS)/bench.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv
-figures: $(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png
+tables: $(RESULTS)/convergence.tsv $(RESULTS)/bench.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv \
+        $(if $(filter 1,$(ESTIMATE)),$(RESULTS)/estimate.tsv)
+figures: $(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png \
+         $(if $(filter 1,$(ESTIMATE)),$(RESULTS)/estimate-vs-true.png)
 report: $(RESULTS)/README-snippet.md
 list:
-	@for c in $(REF) $(CASES); do echo $$c; done
+	@for c in $(REF) $(OFF_REFS) $(CASES); do echo $$c; done
 
-# The reference: its shcap-lag line and its final coefficients.
-$(OUT)/ref/lag.tsv: $(OUT)/mom/$(REF).h5
+# A reference: its shcap-lag line and its final coefficients.
+$(OUT)/ref/%/lag.tsv: $(OUT)/mom/%.h5
 	@mkdir -p $(@D)
 	$(LAG) -q --skip-periods $(SKIP) --no-header $< > $@.tmp
 	@mv $@.tmp $@
-$(OUT)/ref/x.txt: $(OUT)/run/$(REF).h5
+$(OUT)/ref/%/x.txt: $(OUT)/run/%.h5
 	@mkdir -p $(@D)
 	sh $(STUDIES)/lastx.sh $< > $@.tmp
 	@mv $@.tmp $@
 
-# One row per case: what it cost and its errors against the reference.
-$(OUT)/row/%.tsv: $(OUT)/mom/%.h5 $(OUT)/ref/lag.tsv $(OUT)/ref/x.txt $(HERE)/row.awk
+# One row per case: what it cost, its errors against its reference and, with an
+# estimate, the estimated errors (the final shape's from the companion's and the
+# moved state's final coefficients, lastx.sh).
+.SECONDEXPANSION:
+$(OUT)/row/%.tsv: $(OUT)/mom/%.h5 $(OUT)/ref/$$(call refof,$$*)/lag.tsv $(OUT)/ref/$$(call refof,$$*)/x.txt $(HERE)/row.awk
 	@mkdir -p $(@D)
 	@$(LAG) -q --skip-periods $(SKIP) --no-header $< > $@.lag
 	@sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 > $@.x
 	@$(H5ATTRS) $(OUT)/run/$*.h5 /run > $@.run
-	@$(AWK) -v name=$* -f $(HERE)/row.awk $(OUT)/ref/lag.tsv $(OUT)/ref/x.txt $@.lag $@.x $@.run > $@.tmp
-	@rm -f $@.lag $@.x $@.run
+	@if [ "$(ESTIMATE)" = 1 ]; then \
+	  sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 /estimate/space/x > $@.xs && \
+	  sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 /estimate/time/x > $@.xt && \
+	  sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 /estimate/space_factor > $@.f; \
+	else : > $@.xs; : > $@.xt; : > $@.f; fi
+	@$(AWK) -v name=$* -v ref=$(call refof,$*) -f $(HERE)/row.awk $(OUT)/ref/$(call refof,$*)/lag.tsv \
+	  $(OUT)/ref/$(call refof,$*)/x.txt $@.lag $@.x $@.run $@.xs $@.xt $@.f > $@.tmp
+	@rm -f $@.lag $@.x $@.run $@.xs $@.xt $@.f
 	@mv $@.tmp $@
 
 $(RESULTS)/failed.tsv: FORCE
@@ -89,8 +118,8 @@ $(RESULTS)/failed.tsv: FORCE
 
 $(RESULTS)/convergence.tsv: $(wildcard $(ROWS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\n'; \
-	  cat $(wildcard $(ROWS)) /dev/null | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
+	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\test_d_hat_peak\test_phase_lag\test_u_lat_mean\test_shape\test_max\treference\n'; \
+	  cat $(wildcard $(CENTRAL:%=$(OUT)/row/%.tsv)) /dev/null | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
@@ -118,6 +147,16 @@ $(RESULTS)/recommended.tsv: $(RESULTS)/convergence.tsv $(RESULTS)/bench.tsv $(HE
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
+# The estimate against the true error, every case of every scene (estimate.awk).
+$(RESULTS)/estimate.tsv: $(wildcard $(ROWS)) $(HERE)/estimate.awk
+	@mkdir -p $(@D)
+	@cat $(wildcard $(ROWS)) /dev/null | sort | $(AWK) -f $(HERE)/estimate.awk > $@.tmp
+	@mv $@.tmp $@
+	@echo "wrote $@"
+$(RESULTS)/estimate-vs-true.png: $(RESULTS)/estimate.tsv $(GPDIR)/convergence/estimate-vs-true.gp $(GPDIR)/shcap.gp | check-gnuplot
+	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(GPDIR)/convergence/estimate-vs-true.gp
+	@echo "wrote $@"
+
 $(RESULTS)/series.tsv: $(RESULTS)/convergence.tsv
 	@$(AWK) -F'\t' -v OFS='\t' 'NR > 1 { k = $$4 " p=" $$2; if (!(k in s)) { s[k] = ++n; key[n] = k } \
 	  line[k] = line[k] $$0 "\n" } END { for (i = 1; i <= n; i++) printf "%s\n%s\n\n", key[i], line[key[i]] }' \
@@ -130,7 +169,8 @@ $(RESULTS)/error-vs-time.png $(RESULTS)/error-vs-evals.png: $(RESULTS)/error-vs-
 	@$(GNUPLOT) -e "dir='$(RESULTS)'; out='$@'; style='$(GPDIR)/shcap.gp'; x='$*'" $(GPDIR)/convergence/error-vs-time.gp
 	@echo "wrote $@"
 
-$(RESULTS)/README-snippet.md: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv $(HERE)/snippet.sh
+$(RESULTS)/README-snippet.md: $(RESULTS)/convergence.tsv $(RESULTS)/recommended.tsv $(RESULTS)/failed.tsv \
+    $(if $(filter 1,$(ESTIMATE)),$(RESULTS)/estimate.tsv) $(HERE)/snippet.sh
 	@sh $(HERE)/snippet.sh $(RESULTS) "$(REF)" > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"

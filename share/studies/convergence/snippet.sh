@@ -64,3 +64,32 @@ if [ -s "$F" ]; then
     printf '\nRuns of the design that did not finish (left out above):\n\n'
     awk -F'\t' '{ n = split($1, w, "_"); printf "- p = %s, %s, --method %s: %s\n", substr(w[4], 2), w[5], substr(w[6], 2), $2 }' "$F"
 fi
+E=$R/estimate.tsv
+if [ -s "$E" ] && [ "$(wc -l < "$E")" -gt 1 ]; then
+    cat <<EOF2
+
+### Error estimates against the true errors
+
+Every run above, and runs of four scenes off the central one (Ca = 0.03, Ca = 0.6,
+H = 1.5, λ = 5; p = 8, 12, 16 at tol 1e-5 and p = 12 at tol 1e-3, each against its
+own reference at p = 20, tol 1e-7; λ = 5 against p = 16), was made with
+\`shcap-step --estimate\`.  Each point of
+\`share/studies/convergence/results/estimate-vs-true.png\` is one run and one quantity
+(D̂_peak, phase lag, mean U_lat, final shape): the error the run estimated for
+itself against its difference from the reference (\`results/estimate.tsv\`; ratio =
+estimate/true, so below 1/2 the estimate understates by more than 2x).
+
+![estimate against true error](share/studies/convergence/results/estimate-vs-true.png)
+
+| scene | runs × quantities | ratio min | median | max | understated > 2x | overstated > 30x |
+| --- | --- | --- | --- | --- | --- | --- |
+EOF2
+    awk -F'\t' 'NR > 1 { k = $1; n[k]++; r[k, n[k]] = $8; if (!(k in seen)) { seen[k] = 1; o[++no] = k }
+        N++; R[N] = $8 }
+        function stats(k, a, m,    i, j, t, lo, hi, u, v) {
+            for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (a[i] > a[j]) { t = a[i]; a[i] = a[j]; a[j] = t }
+            for (i = 1; i <= m; i++) { if (a[i] < 0.5) u++; if (a[i] > 30) v++ }
+            printf "| %s | %d | %.2g | %.2g | %.2g | %d | %d |\n", k, m, a[1], a[int((m + 1) / 2)], a[m], u, v }
+        END { for (i = 1; i <= no; i++) { delete b; for (j = 1; j <= n[o[i]]; j++) b[j] = r[o[i], j]; stats(o[i], b, n[o[i]]) }
+              stats("all", R, N) }' "$E"
+fi

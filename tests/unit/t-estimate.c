@@ -1,0 +1,136 @@
+/* The per-run error estimate (estimate.h, stepper.h, issue 14): the companion's degree,
+ * the space factor on spectra built to give known tail norms, the combination of the
+ * two parts, and the stepper's accumulated error estimates against the true global
+ * error of a short run (paper scene, p = 8): the sum must cover the error of every
+ * method (ratio >= 1/2, the study's bound) without exceeding it absurdly. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "capsule.h"
+#include "estimate.h"
+#include "sht.h"
+#include "stepper.h"
+#include "tap.h"
+
+static void test_degree(void)
+{
+	const int p[] = { 5, 6, 8, 9, 10, 12, 16, 20 }, pc[] = { -1, 4, 4, 5, 5, 6, 8, 10 };
+
+	for (int i = 0; i < 8; i++)
+		ok(shcap_estimate_degree(p[i]) == pc[i], "companion degree of p = %d is %d (got %d)",
+		   p[i], pc[i], shcap_estimate_degree(p[i]));
+}
+
+/* u with one coefficient a at degree pc (component y) and one b at degree p (z): the
+ * pair norms are then a and b exactly. */
+static double factor_of(int p, int pc, double a, double b, double rest)
+{
+	size_t nc = shcap_sht_ncoef(p);
+	double *u = calloc(3 * nc, sizeof *u), F;
+
+	for (int n = 0; n < pc - 1; n++) /* lower degrees do not count */
+		u[shcap_sht_index(n, 0)] = rest;
+	u[nc + shcap_sht_index(pc, pc)] = a;
+	u[2 * nc + shcap_sht_index(p - 1, -1)] = b;
+	F = shcap_estimate_space_factor(p, pc, u);
+	free(u);
+	return F;
+}
+
+static void test_space_factor(void)
+{
+	ok_rel(factor_of(12, 6, 1e-2, 1e-5, 1), pow(1e-3, SHCAP_ESTIMATE_BETA), 1e-14,
+	       "F = (tau_p/tau_pc)^beta for a fall of 1e-3");
+	ok_rel(factor_of(16, 8, 3e-3, 3e-7, 0.5), pow(1e-4, SHCAP_ESTIMATE_BETA), 1e-14,
+	       "F for a fall of 1e-4, whatever the lower degrees hold");
+	ok(factor_of(12, 6, 1e-5, 1e-3, 1) == 1, "a rising spectrum gives F = 1 (no decay: the "
+	   "companion's own difference)");
+	ok(factor_of(12, 6, 0, 1e-3, 1) == 1, "nothing at degree pc, something at p: F = 1");
+	ok(factor_of(12, 6, 0, 0, 1) == 0, "a velocity without degrees pc-1..p: F = 0");
+	ok(SHCAP_ESTIMATE_BETA > 0.5 && SHCAP_ESTIMATE_BETA < 1, "beta between the square root "
+	   "and the plain extrapolation (estimate.h)");
+}
+
+static void test_combine(void)
+{
+	ok_rel(shcap_estimate_error(1.0, 1.1, 1.0 + 1e-3, 0.2), 0.2 * 0.1 + 1e-3, 1e-12,
+	       "F |q - q_pc| + |q_time - q|");
+	ok_rel(shcap_estimate_error(-2.0, -2.5, -2.0 - 1e-4, 0.5), 0.25 + 1e-4, 1e-12,
+	       "absolute values of both parts, whatever their signs");
+	ok_rel(shcap_estimate_error(1.0, NAN, 1.5, 0.3), 0.5, 1e-15,
+	       "a quantity the companion lacks: its time part alone");
+	ok_rel(shcap_estimate_error(1.0, 0.5, NAN, 0.3), 0.15, 1e-15,
+	       "a quantity the moved state lacks: its space part alone");
+}
+
+/* The paper's scene at p = 8 from the sphere at H = 2 to t = 0.5 (one output, so the
+ * tolerance and not the output interval sets the steps): x and the error sum g. */
+static int run_to(int method, double tol, double *x, double *g)
+{
+	const int p = 8;
+	size_t nc = shcap_sht_ncoef(p);
+	struct shcap_scene sc = { .ca = 0.15, .omega = 5.0 / 3, .wall = 1, .lambda = 1 };
+	double s = sqrt(4 * M_PI / 3), t = 0, h = 0;
+	int r = 1;
+
+	memset(x, 0, 3 * nc * sizeof *x);
+	x[shcap_sht_index(1, 1)] = s;
+	x[nc + shcap_sht_index(1, -1)] = s;
+	x[nc] = 2 * sqrt(4 * M_PI);
+	x[2 * nc + shcap_sht_index(1, 0)] = s;
+	shcap_capsule *cap = shcap_capsule_alloc(p, 2 * p, x, &sc);
+	shcap_stepper *st = cap ? shcap_stepper_alloc(cap, method, tol, NULL) : NULL;
+	if (st) {
+		if (g) {
+			memset(g, 0, 3 * nc * sizeof *g);
+			shcap_stepper_set_error_sum(st, g);
+		}
+		r = shcap_stepper_advance(st, &t, 0.5, x, &h, NULL);
+	}
+	shcap_stepper_free(st);
+	shcap_capsule_free(cap);
+	return r;
+}
+
+static double norm(const double *a, const double *b, size_t n)
+{
+	double s = 0;
+	for (size_t i = 0; i < n; i++)
+		s += (a[i] - (b ? b[i] : 0)) * (a[i] - (b ? b[i] : 0));
+	return sqrt(s);
+}
+
+/* The sum of the step errors against the true error (a run at tol 1e-9): at least
+ * half of it (the study's bound), at most 1000 times (the imex sum is the error of the
+ * lower-order entry, larger by construction: measured 3.6 (imex4), 124 (imex2), 11 (rkf45)). The sum also leaves the
+ * run itself unchanged, bit for bit. */
+static void test_error_sum(void)
+{
+	const int methods[] = { SHCAP_METHOD_IMEX4, SHCAP_METHOD_IMEX2, SHCAP_METHOD_RKF45 };
+	const double tols[] = { 1e-4, 1e-4, 1e-5 };
+	size_t n = 3 * shcap_sht_ncoef(8);
+	double *ref = malloc(4 * n * sizeof *ref), *x = ref + n, *g = x + n, *y = g + n;
+
+	ok(run_to(SHCAP_METHOD_IMEX4, 1e-9, ref, NULL) == 0, "the reference run (tol 1e-9)");
+	for (int i = 0; i < 3; i++) {
+		const char *name = shcap_stepper_method_name(methods[i]);
+		int r = run_to(methods[i], tols[i], x, g);
+		double err = norm(x, ref, n), est = norm(g, NULL, n);
+		ok(r == 0 && run_to(methods[i], tols[i], y, NULL) == 0 &&
+		   memcmp(x, y, n * sizeof *x) == 0, "%s: the error sum leaves the run unchanged", name);
+		ok(est >= 0.5 * err && est <= 1000 * err, "%s tol %g: error sum %.3g against the "
+		   "true error %.3g (ratio %.3g, within 0.5..1000)", name, tols[i], est, err, est / err);
+	}
+	free(ref);
+}
+
+int main(void)
+{
+	test_degree();
+	test_space_factor();
+	test_combine();
+	test_error_sum();
+	return done_testing();
+}
