@@ -356,9 +356,11 @@ static int advance_imex(shcap_stepper *st, double *t, double t1, double *x, doub
 		*h = fmax(dt * fac, dt < *h ? *h : 0);
 		have_k0 = 0;
 		r = check_step(st, t_old, t, x, dt);
-		/* T_{k,k-1} - T_{k,k}: the error of the order k-1 entry, an upper estimate of the
-		 * accepted one's (the table is intact until the next step) */
-		if (!r && st->err_sum)
+		/* the sum so far carried through the step by the stiff part, as the global error
+		 * is (its membrane modes decay), then T_{k,k-1} - T_{k,k}: the error of the order
+		 * k-1 entry, an upper estimate of the accepted one's (the table is intact until
+		 * the next step) */
+		if (!r && st->err_sum && !(r = shcap_sphereop_solve(st->op, dt, R, st->err_sum)))
 			add_error(st, st->table + (st->order - 2) * st->n,
 			          st->table + (st->order - 1) * st->n);
 		if (!r && stop && *stop)
