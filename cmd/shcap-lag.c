@@ -19,7 +19,9 @@ static const char help[] =
 	"lag behind the shear, mean migration velocity and mean normal stress difference\n"
 	"over whole periods after the transient. Prints one tab-separated line\n"
 	"    ca omega height d_hat_peak phase_lag u_lat_mean dN_mean periods_used\n"
-	"after a header line (see shcap-lag(1)).\n"
+	"after a header line (see shcap-lag(1)); a run of shcap-step --estimate adds\n"
+	"    d_hat_peak_err phase_lag_err u_lat_mean_err dN_mean_err\n"
+	"the estimated absolute errors.\n"
 	"\n"
 	"      --skip-periods=N     periods taken as transient (default 1)\n"
 	"      --auto               detect the transient: it ends with the first period\n"
@@ -96,22 +98,27 @@ static void print_num(const char *sep, double v)
 		printf("%s%.12g", sep, v);
 }
 
+/* err: the estimated errors, NULL without an estimate. */
 static void write_output(const struct opts *o, shcap_h5 *f, const struct shcap_lag_input *in,
-                         const struct shcap_lag_result *r, int argc, char **argv)
+                         const struct shcap_lag_result *r, const struct shcap_lag_error *err,
+                         int argc, char **argv)
 {
 	shcap_h5 *g = tool_create(o->out);
 	int st;
 
-	if ((st = shcap_lag_write(f, in, &o->par, r, g)) || (st = shcap_h5_stamp(g, f, argc, argv)))
+	if ((st = shcap_lag_write(f, in, &o->par, r, g)) ||
+	    (err && (st = shcap_lag_write_error(err, g))) ||
+	    (st = shcap_h5_stamp(g, f, argc, argv)))
 		tool_die(st, shcap_h5_name(g), NULL);
 	tool_commit(g);
 }
 
 static void print_line(int header, const struct shcap_lag_input *in,
-                       const struct shcap_lag_result *r)
+                       const struct shcap_lag_result *r, const struct shcap_lag_error *err)
 {
 	if (header)
-		printf("ca\tomega\theight\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\n");
+		printf("ca\tomega\theight\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
+		       "%s\n", err ? "\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err" : "");
 	print_num("", in->ca);
 	print_num("\t", in->omega);
 	print_num("\t", in->height);
@@ -119,7 +126,14 @@ static void print_line(int header, const struct shcap_lag_input *in,
 	print_num("\t", r->phase_lag);
 	print_num("\t", r->u_lat_mean);
 	print_num("\t", r->dN_mean);
-	printf("\t%d\n", r->periods);
+	printf("\t%d", r->periods);
+	if (err) {
+		print_num("\t", err->d_hat_peak);
+		print_num("\t", err->phase_lag);
+		print_num("\t", err->u_lat_mean);
+		print_num("\t", err->dN_mean);
+	}
+	putchar('\n');
 }
 
 int main(int argc, char **argv)
@@ -127,6 +141,7 @@ int main(int argc, char **argv)
 	struct opts o = { { 0, 0, 1, SHCAP_LAG_TOL }, 1, 0, 0, "-", NULL };
 	struct shcap_lag_input in;
 	struct shcap_lag_result r;
+	struct shcap_lag_error err;
 	shcap_h5 *f;
 	int st;
 
@@ -140,9 +155,13 @@ int main(int argc, char **argv)
 	o.par.omega = in.omega;
 	if ((st = shcap_lag_analyse(&in.series, &o.par, &r)))
 		tool_die(st, shcap_h5_name(f), NULL);
+	/* a companion that cannot be analysed leaves the errors nan, the results stand */
+	if (in.has_estimate && (st = shcap_lag_estimate(&in, &o.par, &r, &err)))
+		fprintf(stderr, "%s: %s: error estimate: %s; the errors are nan\n", tool_name,
+		        shcap_h5_name(f), shcap_errmsg());
 	if (o.out)
-		write_output(&o, f, &in, &r, argc, argv);
-	print_line(o.header, &in, &r);
+		write_output(&o, f, &in, &r, in.has_estimate ? &err : NULL, argc, argv);
+	print_line(o.header, &in, &r, in.has_estimate ? &err : NULL);
 	if (in.omega == 0)
 		tool_note("steady shear: D^ at t = %g, means over t = %g to %g; phase lag undefined",
 		          r.t_end, r.t_start, r.t_end);

@@ -17,7 +17,8 @@ static const char help[] =
 	"Measure every stored state of a run (or the initial state of a mesh file): volume,\n"
 	"area, centroids, velocity, stresslet, normal stress difference, deformation index\n"
 	"and Taylor parameter. Writes group /moments, with /mesh, /scene and /run, to a new\n"
-	"shcap file (see shcap-moments(1) and shcap(5)).\n"
+	"shcap file (see shcap-moments(1) and shcap(5)). A run of shcap-step --estimate\n"
+	"also gets the estimated absolute error NAME_err of each quantity.\n"
 	"\n"
 	"      --tsv                print a table with a header line on standard output;\n"
 	"                           no shcap file is written unless -o is given\n"
@@ -67,17 +68,44 @@ static void parse(int argc, char **argv, int *tsv, int *keep, const char **out,
 		*out = "-";
 }
 
+/* The moments of the run src; res also holds, after its nt entries, those of the
+ * companions of est (nt each) when est->complete. */
 static void write_output(const char *out, shcap_h5 *f,
                          const struct shcap_moments_source *src,
+                         const struct shcap_moments_estimate *est,
                          const struct shcap_moments *res, int keep, int argc, char **argv)
 {
 	shcap_h5 *g = tool_create(out);
 	int st;
 
 	if ((st = shcap_moments_write(f, src, res, keep, g)) ||
+	    (est->complete && (st = shcap_moments_estimate_write(src, est, res, res + src->nt,
+	                                                         res + 2 * src->nt, g))) ||
 	    (st = shcap_h5_stamp(g, f, argc, argv)))
 		tool_die(st, shcap_h5_name(g), NULL);
 	tool_commit(g);
+}
+
+/* The companions of the estimate into res_space and res_time; a companion that cannot
+ * be measured (a degenerate surface) leaves the run's moments without an estimate. */
+static void measure_estimate(shcap_h5 *f, struct shcap_moments_estimate *est,
+                             struct shcap_moments *res_space, struct shcap_moments *res_time)
+{
+	int st;
+
+	if (est->present && !est->complete)
+		fprintf(stderr, "%s: %s: /estimate is not complete (%s): no error estimate "
+		        "written\n", tool_name, shcap_h5_name(f), est->status ? est->status : "?");
+	if (!est->complete)
+		return;
+	if ((st = shcap_moments_measure(f, &est->space, res_space)) ||
+	    (st = shcap_moments_measure(f, &est->time, res_time))) {
+		if (st != SHCAP_ENUMERIC)
+			tool_die(st, shcap_h5_name(f), NULL);
+		fprintf(stderr, "%s: %s: %s: no error estimate written\n", tool_name,
+		        shcap_h5_name(f), shcap_errmsg());
+		est->complete = 0;
+	}
 }
 
 /* One column per component; the stresslet by its six independent components. */
@@ -121,6 +149,7 @@ int main(int argc, char **argv)
 	const char *out = NULL, *inpath = "-";
 	int tsv = 0, keep = 0, st;
 	struct shcap_moments_source src;
+	struct shcap_moments_estimate est;
 	struct shcap_moments *res;
 	shcap_h5 *f;
 
@@ -131,20 +160,26 @@ int main(int argc, char **argv)
 		tool_check_output(out);
 	if ((st = shcap_moments_source_read(f, &src)))
 		tool_die(st, shcap_h5_name(f), NULL);
-	if (!(res = calloc(src.nt, sizeof *res)))
+	if ((st = shcap_moments_estimate_read(f, &src, &est)))
+		tool_die(st, shcap_h5_name(f), NULL);
+	/* the run's moments, then the companions' when there is an estimate */
+	if (!(res = calloc(est.complete ? 3 * src.nt : src.nt, sizeof *res)))
 		tool_die(SHCAP_ENOMEM, NULL, "out of memory for %zu states", src.nt);
 	if ((st = shcap_moments_measure(f, &src, res)))
 		tool_die(st, shcap_h5_name(f), NULL);
+	measure_estimate(f, &est, res + src.nt, res + 2 * src.nt);
 	if (out)
-		write_output(out, f, &src, res, keep, argc, argv);
+		write_output(out, f, &src, &est, res, keep, argc, argv);
 	if (tsv)
 		print_tsv(&src, res);
-	tool_note("%s: %zu state%s, t = %g to %g%s%s", shcap_h5_name(f), src.nt,
+	tool_note("%s: %zu state%s, t = %g to %g%s%s%s", shcap_h5_name(f), src.nt,
 	          src.nt == 1 ? "" : "s", res[0].t, res[src.nt - 1].t,
 	          src.has_u ? "" : "; no velocity",
 	          !src.has_scene ? "; no scene, so no stresslet"
-	          : src.par.scene.lambda != 1 && !src.has_u ? ", so no stresslet (lambda != 1)" : "");
+	          : src.par.scene.lambda != 1 && !src.has_u ? ", so no stresslet (lambda != 1)" : "",
+	          est.complete ? "; with the error estimate" : "");
 	shcap_h5_close(f);
+	shcap_moments_estimate_free(&est);
 	shcap_moments_source_free(&src);
 	free(res);
 	return 0;

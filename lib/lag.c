@@ -1,12 +1,14 @@
 /* Peak deformation, phase lag and period averages of a run's moments, and the reading of
  * /moments and writing of /lag; definitions, conventions and accuracy in lag.h. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_multifit.h>
 
+#include "estimate.h"
 #include "lag.h"
 #include "status.h"
 
@@ -494,8 +496,8 @@ static int read_1d(shcap_h5 *f, const char *path, size_t n, double *v)
 	return shcap_h5_read_doubles(f, path, 1, dims, v);
 }
 
-/* The heights x_c,y of /moments/centroid [n][3] into h. */
-static int read_height(shcap_h5 *f, size_t n, double *h)
+/* The heights x_c,y of the centroids path [n][3] into h. */
+static int read_height(shcap_h5 *f, const char *path, size_t n, double *h)
 {
 	size_t want[2] = { n, 3 };
 	double *c = malloc(3 * n * sizeof *c);
@@ -503,17 +505,41 @@ static int read_height(shcap_h5 *f, size_t n, double *h)
 
 	if (!c)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu centroids", n);
-	st = shcap_h5_read_doubles(f, "/moments/centroid", 2, want, c);
+	st = shcap_h5_read_doubles(f, path, 2, want, c);
 	for (size_t i = 0; i < n && !st; i++)
 		h[i] = c[3 * i + 1];
 	free(c);
 	return st;
 }
 
+/* The n samples of the series of group g (g/t, d_hat, dN, centroid) into s, its arrays
+ * in buf (4 n). */
+static int read_group(shcap_h5 *f, const char *g, size_t n, double *buf,
+                      struct shcap_lag_series *s)
+{
+	double *t = buf, *d = t + n, *dN = d + n, *h = dN + n;
+	char pt[96], pd[96], pN[96], pc[96];
+	int st;
+
+	snprintf(pt, sizeof pt, "%s/t", g);
+	snprintf(pd, sizeof pd, "%s/d_hat", g);
+	snprintf(pN, sizeof pN, "%s/dN", g);
+	snprintf(pc, sizeof pc, "%s/centroid", g);
+	if ((st = read_1d(f, pt, n, t)) || (st = read_1d(f, pd, n, d)))
+		return st;
+	if (shcap_h5_has(f, pN) && (st = read_1d(f, pN, n, dN)))
+		return st;
+	if (shcap_h5_has(f, pc) && (st = read_height(f, pc, n, h)))
+		return st;
+	*s = (struct shcap_lag_series){ n, t, d, shcap_h5_has(f, pc) ? h : NULL,
+	                                shcap_h5_has(f, pN) ? dN : NULL };
+	return 0;
+}
+
+/* The run's series, and with /moments/estimate its companions' and the space factor. */
 static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 {
 	size_t dims[SHCAP_H5_MAXRANK], n;
-	double *t, *d, *dN, *h;
 	int rank, st;
 
 	if ((st = shcap_h5_shape(f, "/moments/t", &rank, dims)))
@@ -521,18 +547,16 @@ static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 	if (rank != 1 || dims[0] < 2)
 		return shcap_error(SHCAP_EFORMAT, "/moments/t: need a series of 2 or more times");
 	n = dims[0];
-	if (!(in->buf = malloc(4 * n * sizeof *in->buf)))
+	in->has_estimate = shcap_h5_has(f, "/moments/estimate");
+	if (!(in->buf = malloc((in->has_estimate ? 13 : 4) * n * sizeof *in->buf)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
-	t = in->buf, d = t + n, dN = d + n, h = dN + n;
-	if ((st = read_1d(f, "/moments/t", n, t)) || (st = read_1d(f, "/moments/d_hat", n, d)))
+	if ((st = read_group(f, "/moments", n, in->buf, &in->series)) || !in->has_estimate)
 		return st;
-	if (shcap_h5_has(f, "/moments/dN") && (st = read_1d(f, "/moments/dN", n, dN)))
+	if ((st = read_group(f, "/moments/estimate/space", n, in->buf + 4 * n, &in->space)) ||
+	    (st = read_group(f, "/moments/estimate/time", n, in->buf + 8 * n, &in->time)) ||
+	    (st = read_1d(f, "/moments/estimate/space_factor", n, in->buf + 12 * n)))
 		return st;
-	if (shcap_h5_has(f, "/moments/centroid") && (st = read_height(f, n, h)))
-		return st;
-	in->series = (struct shcap_lag_series){
-		n, t, d, shcap_h5_has(f, "/moments/centroid") ? h : NULL,
-		shcap_h5_has(f, "/moments/dN") ? dN : NULL };
+	in->factor = in->buf + 12 * n;
 	return 0;
 }
 
@@ -578,7 +602,9 @@ void shcap_lag_input_free(struct shcap_lag_input *in)
 		return;
 	free(in->buf);
 	in->buf = NULL;
-	in->series = (struct shcap_lag_series){ 0 };
+	in->series = in->space = in->time = (struct shcap_lag_series){ 0 };
+	in->factor = NULL;
+	in->has_estimate = 0;
 }
 
 /* /lag/peak_t, peak_d_hat, peak_lag: the peaks res averaged. */
@@ -604,7 +630,7 @@ int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
                     const struct shcap_lag_params *par, const struct shcap_lag_result *r,
                     shcap_h5 *out)
 {
-	static const char *groups[] = { "/mesh", "/scene", "/run", "/moments" };
+	static const char *groups[] = { "/mesh", "/scene", "/run", "/estimate", "/moments" };
 	const char *L = "/lag";
 	int st = 0;
 
@@ -631,5 +657,73 @@ int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
 	if (!st) st = shcap_h5_set_double(out, L, "t_end", r->t_end, "1/gamma_max");
 	if (!st && r->periods > 0)
 		st = write_peaks(in, par, r, out);
+	return st;
+}
+
+/* ---- the error estimate (estimate.h) ---- */
+
+/* Companion c analysed in the window of the run's result r: the same transient. */
+static int analyse_companion(const struct shcap_lag_series *c, const char *name,
+                             const struct shcap_lag_params *par,
+                             const struct shcap_lag_result *r, struct shcap_lag_result *rc)
+{
+	struct shcap_lag_params pc = *par;
+	char why[256];
+	int st;
+
+	pc.auto_skip = 0;
+	pc.skip_periods = r->skip_periods;
+	if (!(st = shcap_lag_analyse(c, &pc, rc)) &&
+	    !(rc->t_start == r->t_start && rc->t_end == r->t_end))
+		return shcap_error(SHCAP_EFORMAT, "the %s companion's window t = %g to %g is not "
+		                   "the run's (%g to %g)", name, rc->t_start, rc->t_end, r->t_start,
+		                   r->t_end);
+	if (st) {
+		snprintf(why, sizeof why, "%s", shcap_errmsg()); /* shcap_error() overwrites it */
+		return shcap_error(st, "the %s companion: %s", name, why);
+	}
+	return 0;
+}
+
+/* The error of X; NaN when X is (a steady run's lag, a series without height). */
+static double error_of(double x, double xs, double xt, double factor)
+{
+	return isnan(x) ? NAN : shcap_estimate_error(x, xs, xt, factor);
+}
+
+int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
+                       const struct shcap_lag_result *r, struct shcap_lag_error *err)
+{
+	const double eps = 1e-9 * (fabs(r->t_start) + fabs(r->t_end));
+	struct shcap_lag_result rs, rt;
+	double F = 0;
+	int st;
+
+	*err = (struct shcap_lag_error){ NAN, NAN, NAN, NAN, NAN };
+	if (!in->has_estimate)
+		return shcap_error(SHCAP_EINVAL, "no /moments/estimate");
+	for (size_t i = 0; i < in->series.n; i++)
+		if (in->series.t[i] >= r->t_start - eps && in->series.t[i] <= r->t_end + eps)
+			F = fmax(F, in->factor[i]);
+	err->factor = F;
+	if ((st = analyse_companion(&in->space, "space", par, r, &rs)) ||
+	    (st = analyse_companion(&in->time, "time", par, r, &rt)))
+		return st;
+	err->d_hat_peak = error_of(r->d_hat_peak, rs.d_hat_peak, rt.d_hat_peak, F);
+	err->phase_lag = error_of(r->phase_lag, rs.phase_lag, rt.phase_lag, F);
+	err->u_lat_mean = error_of(r->u_lat_mean, rs.u_lat_mean, rt.u_lat_mean, F);
+	err->dN_mean = error_of(r->dN_mean, rs.dN_mean, rt.dN_mean, F);
+	return 0;
+}
+
+int shcap_lag_write_error(const struct shcap_lag_error *err, shcap_h5 *out)
+{
+	const char *L = "/lag";
+	int st = shcap_h5_set_double(out, L, "d_hat_peak_err", err->d_hat_peak, "1");
+
+	if (!st) st = shcap_h5_set_double(out, L, "phase_lag_err", err->phase_lag, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "u_lat_mean_err", err->u_lat_mean, "a*gamma_max");
+	if (!st) st = shcap_h5_set_double(out, L, "dN_mean_err", err->dN_mean, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "space_factor", err->factor, "1");
 	return st;
 }

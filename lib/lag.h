@@ -38,8 +38,9 @@
  * or after its midpoint to the end), d_hat_peak is the final D̂, the phase lag is NaN.
  *
  * Files: shcap_lag_read() reads the /moments of a run, shcap_lag_analyse() analyses its
- * series, shcap_lag_write() writes /lag; shcap-lag(1) is those calls apart from option
- * parsing and printing. */
+ * series, shcap_lag_write() writes /lag, and shcap_lag_estimate() the errors of a run
+ * with an error estimate; shcap-lag(1) is those calls apart from option parsing and
+ * printing. */
 #ifndef SHCAP_LAG_H
 #define SHCAP_LAG_H
 
@@ -107,13 +108,20 @@ struct shcap_lag_input {
 	struct shcap_lag_series series; /* /moments/t, d_hat, dN and the y of centroid */
 	double ca, omega;   /* /moments@ca, @omega, else those of /scene; ca NaN if neither */
 	double height;      /* /scene@height, else /mesh@height, else NaN */
-	double *buf;        /* owns the arrays of series */
+	/* the error estimate, /moments/estimate of a run of shcap-step --estimate: the
+	 * companions' series, read as series from /moments/estimate/space and time, and
+	 * the space factor F(t) /moments/estimate/space_factor [n] */
+	int has_estimate;
+	struct shcap_lag_series space, time;
+	const double *factor;
+	double *buf;        /* owns the arrays of the series and factor */
 };
 
 /* Read the /moments of f: t and d_hat required ([n], n >= 2), dN and centroid ([n][3])
- * optional (series.dN, series.height NULL without them), omega required. Returns 0 or a
- * status (SHCAP_EFORMAT without /moments or omega, or for a wrong shape), in holding
- * nothing to free. */
+ * optional (series.dN, series.height NULL without them), omega required; the same of
+ * /moments/estimate/space and time, and space_factor [n], when /moments/estimate
+ * exists. Returns 0 or a status (SHCAP_EFORMAT without /moments or omega, or for a
+ * wrong shape), in holding nothing to free. */
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in);
 /* Free what shcap_lag_read() allocated (NULL-safe, idempotent). */
 void shcap_lag_input_free(struct shcap_lag_input *in);
@@ -126,5 +134,25 @@ void shcap_lag_input_free(struct shcap_lag_input *in);
 int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
                     const struct shcap_lag_params *par, const struct shcap_lag_result *res,
                     shcap_h5 *out);
+
+/* The estimated absolute errors of the results of a run with an error estimate
+ * (estimate.h, shcap-step --estimate): X_err = F |X - X_space| + |X_time - X|, X_space
+ * and X_time the same analysis of the companions' series in the run's window (its
+ * transient given), F the largest space factor over the outputs of the window
+ * [t_start, t_end]. NaN where X is NaN. */
+struct shcap_lag_error {
+	double factor;      /* F, the largest space factor in the window */
+	double d_hat_peak, phase_lag, u_lat_mean, dN_mean; /* units of X */
+};
+
+/* The errors of res, analysed by shcap_lag_analyse(in->series, par), into err. Returns
+ * 0; or, err NaN but its factor, SHCAP_EINVAL without an estimate, the status of a
+ * companion's failed analysis (shcap_errmsg() naming the companion), or SHCAP_EFORMAT
+ * for a companion whose window is not the run's (other output times). */
+int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
+                       const struct shcap_lag_result *res, struct shcap_lag_error *err);
+/* Attributes d_hat_peak_err, phase_lag_err, u_lat_mean_err, dN_mean_err and space_factor
+ * (F) of /lag in out, after shcap_lag_write(). */
+int shcap_lag_write_error(const struct shcap_lag_error *err, shcap_h5 *out);
 
 #endif

@@ -14,6 +14,7 @@
 #include <gsl/gsl_sf_legendre.h>
 
 #include "bending.h"
+#include "estimate.h"
 #include "membrane.h"
 #include "moments.h"
 #include "sht.h"
@@ -546,8 +547,31 @@ int shcap_moments_available(const struct shcap_moments_source *src,
                             const struct shcap_moments_quantity *q)
 {
 	return q->needs == SHCAP_MOMENTS_NEEDS_X ||
-	       (q->needs == SHCAP_MOMENTS_NEEDS_U && src->has_u) ||
+	       (q->needs == SHCAP_MOMENTS_NEEDS_U && src->has_u && !src->borrowed_u) ||
 	       (q->needs == SHCAP_MOMENTS_NEEDS_F && load_available(src));
+}
+
+/* The states of src->group (their number and shape) and the velocities of src->u_path. */
+static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
+{
+	char x[SHCAP_STATE_PATHMAX];
+	int st;
+
+	src->has_state = shcap_h5_has(f, src->group);
+	src->nt = 1;
+	if (!src->has_state)
+		return 0;
+	if ((st = shcap_state_count_in(f, src->group, &src->nt)))
+		return st;
+	if (src->nt == 0)
+		return shcap_error(SHCAP_EFORMAT, "%s holds no states", src->group);
+	snprintf(x, sizeof x, "%s/x", src->group);
+	if ((st = shcap_state_check(f, x, src->nt, src->mesh->ncoef)))
+		return st;
+	src->has_u = shcap_h5_has(f, src->u_path);
+	if (src->has_u && (st = shcap_state_check(f, src->u_path, src->nt, src->mesh->ncoef)))
+		return st;
+	return 0;
 }
 
 /* The scene gives the membrane law (for the load) and Ca, Omega; a bare mesh has none. */
@@ -558,20 +582,7 @@ static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	src->has_scene = shcap_h5_has(f, "/scene");
 	if (src->has_scene && (st = shcap_scene_read(f, &src->par)))
 		return st;
-	src->has_state = shcap_h5_has(f, "/state");
-	src->nt = 1;
-	if (!src->has_state)
-		return 0;
-	if ((st = shcap_state_count(f, &src->nt)))
-		return st;
-	if (src->nt == 0)
-		return shcap_error(SHCAP_EFORMAT, "/state holds no states");
-	if ((st = shcap_state_check(f, "/state/x", src->nt, src->mesh->ncoef)))
-		return st;
-	src->has_u = shcap_h5_has(f, "/state/u");
-	if (src->has_u && (st = shcap_state_check(f, "/state/u", src->nt, src->mesh->ncoef)))
-		return st;
-	return 0;
+	return states_scan(f, src);
 }
 
 int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src)
@@ -579,6 +590,8 @@ int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src)
 	int st;
 
 	memset(src, 0, sizeof *src);
+	src->group = "/state";
+	src->u_path = "/state/u";
 	if ((st = shcap_mesh_read(f, &src->mesh)))
 		return st;
 	if ((st = source_scan(f, src)))
@@ -650,7 +663,7 @@ static int workers_alloc(const struct shcap_moments_source *src, int nw, struct 
 
 #define CHUNK 64 /* states read at a time, then measured in parallel */
 
-/* States i0 .. i0+n-1 into t, x, u (u only with /state/u); the mesh's initial state
+/* States i0 .. i0+n-1 into t, x, u (u only with src->u_path); the mesh's initial state
  * for a bare mesh. */
 static int read_chunk(shcap_h5 *f, const struct shcap_moments_source *src, size_t i0,
                       size_t n, double *t, double *x, double *u)
@@ -664,10 +677,24 @@ static int read_chunk(shcap_h5 *f, const struct shcap_moments_source *src, size_
 		return 0;
 	}
 	for (size_t k = 0; k < n; k++)
-		if ((st = shcap_state_read(f, ncoef, i0 + k, t + k, x + k * nc,
-		                           src->has_u ? u + k * nc : NULL, NULL)))
+		if ((st = shcap_state_read_in(f, src->group, ncoef, i0 + k, t + k, x + k * nc,
+		                              NULL, NULL)) ||
+		    (src->has_u &&
+		     (st = shcap_h5_series_read_row(f, src->u_path, i0 + k, u + k * nc, nc))))
 			return st;
 	return 0;
+}
+
+/* The quantities src cannot give NaN (a borrowed velocity's). */
+static void blank_unavailable(const struct shcap_moments_source *src,
+                              struct shcap_moments *res)
+{
+	for (size_t j = 0; j < shcap_moments_nquantities; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
+		double *v = (double *)((char *)res + q->offset);
+		for (int c = 0; c < q->ncomp && !shcap_moments_available(src, q); c++)
+			v[c] = NAN;
+	}
 }
 
 /* One state with the thread's handles. */
@@ -688,6 +715,8 @@ static int measure_one(struct worker *me, const struct shcap_moments_source *src
 		                               src->has_scene ? sc->lambda : 1, x,
 		                               src->has_u ? u : NULL, src->has_scene ? me->f : NULL,
 		                               res);
+	if (!st)
+		blank_unavailable(src, res);
 	return st;
 }
 
@@ -717,7 +746,9 @@ static int measure_chunk(struct worker *w, const struct shcap_moments_source *sr
 			if (!failed) {
 #pragma omp atomic write
 				failed = st;
-				snprintf(msg, sizeof msg, "state %zu (t = %g): %s", i0 + k, t[k],
+				snprintf(msg, sizeof msg, "%s%sstate %zu (t = %g): %s",
+				         strcmp(src->group, "/state") ? src->group : "",
+				         strcmp(src->group, "/state") ? " " : "", i0 + k, t[k],
 				         shcap_errmsg());
 			}
 	}
@@ -750,7 +781,6 @@ int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
 	return st;
 }
 
-/* /moments/NAME for each available quantity, gathered from res into buf (9 nt). */
 /* The units of a quantity in the source's scene: without flow, times and velocities
  * are in mu a/Gs and Gs/mu, and Delta N, not normalised by a shear rate, in Gs/a. */
 static const char *units_of(const struct shcap_moments_source *src,
@@ -779,25 +809,45 @@ static const char *definition_of(const struct shcap_moments_source *src,
 	return q->definition;
 }
 
+/* Dataset G/NAME[SUFFIX] of quantity q from the nt values in buf ([nt][ncomp]), with its
+ * units in src's scene and the definition def. */
+static int write_quantity(const struct shcap_moments_source *src,
+                          const struct shcap_moments_quantity *q, const char *g,
+                          const char *suffix, const double *buf, const char *def,
+                          shcap_h5 *out)
+{
+	size_t dims[3] = { src->nt, 3, 3 };
+	char path[128];
+	int st;
+
+	snprintf(path, sizeof path, "%s/%s%s", g, q->name, suffix);
+	st = shcap_h5_write_doubles(out, path, q->ncomp == 1 ? 1 : q->ncomp == 3 ? 2 : 3,
+	                            dims, buf, units_of(src, q));
+	return st ? st : shcap_h5_set_string(out, path, "definition", def);
+}
+
+/* Quantity q of the nt results res into buf ([nt][ncomp]). */
+static void gather(const struct shcap_moments_quantity *q, const struct shcap_moments *res,
+                   size_t nt, double *buf)
+{
+	for (size_t i = 0; i < nt; i++)
+		memcpy(buf + i * q->ncomp, (const char *)&res[i] + q->offset,
+		       q->ncomp * sizeof(double));
+}
+
+/* G/NAME for each quantity available in src, gathered from res into buf (9 nt). */
 static int write_quantities(const struct shcap_moments_source *src,
-                            const struct shcap_moments *res, double *buf, shcap_h5 *out)
+                            const struct shcap_moments *res, const char *g, double *buf,
+                            shcap_h5 *out)
 {
 	int st = 0;
 
 	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
 		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
-		size_t dims[3] = { src->nt, 3, 3 };
-		char path[128];
 		if (!shcap_moments_available(src, q))
 			continue;
-		for (size_t i = 0; i < src->nt; i++)
-			memcpy(buf + i * q->ncomp, (const char *)&res[i] + q->offset,
-			       q->ncomp * sizeof(double));
-		snprintf(path, sizeof path, "/moments/%s", q->name);
-		st = shcap_h5_write_doubles(out, path, q->ncomp == 1 ? 1 : q->ncomp == 3 ? 2 : 3,
-		                            dims, buf, units_of(src, q));
-		if (!st)
-			st = shcap_h5_set_string(out, path, "definition", definition_of(src, q));
+		gather(q, res, src->nt, buf);
+		st = write_quantity(src, q, g, "", buf, definition_of(src, q), out);
 	}
 	return st;
 }
@@ -816,12 +866,14 @@ int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
 		st = shcap_h5_copy(f, "/scene", out);
 	if (!st && shcap_h5_has(f, "/run"))
 		st = shcap_h5_copy(f, "/run", out);
+	if (!st && shcap_h5_has(f, "/estimate"))
+		st = shcap_h5_copy(f, "/estimate", out);
 	if (!st && keep_state && src->has_state)
 		st = shcap_h5_copy(f, "/state", out);
 	if (!st)
 		st = shcap_h5_mkgroup(out, M);
 	if (!st)
-		st = write_quantities(src, res, buf, out);
+		st = write_quantities(src, res, M, buf, out);
 	if (!st)
 		st = shcap_h5_set_int(out, M, "quadrature_degree", src->mesh->q, NULL);
 	if (!st)
@@ -835,6 +887,166 @@ int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
 	if (!st && load_available(src))
 		st = shcap_h5_set_string(out, M, "stresslet_terms", src->par.scene.lambda == 1
 		                         ? "load-dipole" : "load-dipole double-layer");
+	free(buf);
+	return st;
+}
+
+/* ---- the error estimate ---- */
+
+/* The companion's output times must be the run's: the errors are combined output by
+ * output. Both come from the same output schedule, so they agree to round-off. */
+static int same_times(shcap_h5 *f, const char *g, size_t nt)
+{
+	char path[SHCAP_STATE_PATHMAX];
+	double *t = malloc(2 * nt * sizeof *t);
+	int st;
+
+	if (!t)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", nt);
+	snprintf(path, sizeof path, "%s/t", g);
+	st = shcap_h5_read_doubles(f, "/state/t", 1, &nt, t);
+	st = st ? st : shcap_h5_read_doubles(f, path, 1, &nt, t + nt);
+	for (size_t i = 0; i < nt && !st; i++)
+		if (!(fabs(t[nt + i] - t[i]) <= 1e-9 * fmax(1, fabs(t[i]))))
+			st = shcap_error(SHCAP_EFORMAT, "%s: output %zu at t = %.17g, the run's at %.17g",
+			                 path, i, t[nt + i], t[i]);
+	free(t);
+	return st;
+}
+
+/* Companion c of the run src: the states of group g on src's mesh at degree p, the
+ * velocities of u_path (borrowed: not g's own). */
+static int companion_read(shcap_h5 *f, const struct shcap_moments_source *src,
+                          const char *g, int p, const char *u_path, int borrowed,
+                          struct shcap_moments_source *c)
+{
+	int st;
+
+	*c = *src;
+	c->mesh = NULL;
+	c->group = g, c->u_path = u_path, c->borrowed_u = borrowed;
+	if ((st = shcap_mesh_resize(src->mesh, p, &c->mesh)) || (st = states_scan(f, c)))
+		return st;
+	if (!c->has_state)
+		return shcap_error(SHCAP_EFORMAT, "no group %s in a complete /estimate", g);
+	if (c->nt != src->nt)
+		return shcap_error(SHCAP_EFORMAT, "%s holds %zu states, /state %zu", g, c->nt,
+		                   src->nt);
+	return same_times(f, g, src->nt);
+}
+
+static int estimate_scan(shcap_h5 *f, const struct shcap_moments_source *src,
+                         struct shcap_moments_estimate *est)
+{
+	const char *E = "/estimate";
+	long complete = 0, pc = 0;
+	int st;
+
+	if (shcap_h5_has_attr(f, E, "status") &&
+	    (st = shcap_h5_get_string(f, E, "status", &est->status)))
+		return st;
+	if ((st = shcap_h5_get_int(f, E, "complete", &complete)) || complete != 1)
+		return st;
+	if (!src->has_state)
+		return shcap_error(SHCAP_EFORMAT, "/estimate of a file without /state");
+	if ((st = shcap_h5_get_string(f, E, "method", &est->method)) ||
+	    (st = shcap_h5_get_int(f, E, "space_degree", &pc)))
+		return st;
+	if (pc < 1 || pc >= src->mesh->p)
+		return shcap_error(SHCAP_EFORMAT, "/estimate@space_degree %ld: need 1 to %d, below "
+		                   "the run's degree", pc, src->mesh->p - 1);
+	est->space_degree = (int)pc;
+	if ((st = companion_read(f, src, "/estimate/space", est->space_degree,
+	                         "/estimate/space/u", 0, &est->space)) ||
+	    (st = companion_read(f, src, "/estimate/time", src->mesh->p, "/state/u", 1,
+	                         &est->time)))
+		return st;
+	if (!(est->factor = malloc(src->nt * sizeof *est->factor)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu states", src->nt);
+	if ((st = shcap_h5_read_doubles(f, "/estimate/space_factor", 1, &src->nt, est->factor)))
+		return st;
+	est->complete = 1;
+	return 0;
+}
+
+int shcap_moments_estimate_read(shcap_h5 *f, const struct shcap_moments_source *src,
+                                struct shcap_moments_estimate *est)
+{
+	int st;
+
+	memset(est, 0, sizeof *est);
+	if (!(est->present = shcap_h5_has(f, "/estimate")))
+		return 0;
+	if ((st = estimate_scan(f, src, est)))
+		shcap_moments_estimate_free(est);
+	return st;
+}
+
+void shcap_moments_estimate_free(struct shcap_moments_estimate *est)
+{
+	if (!est)
+		return;
+	shcap_moments_source_free(&est->space);
+	shcap_moments_source_free(&est->time);
+	free(est->status), free(est->method), free(est->factor);
+	est->status = est->method = NULL;
+	est->factor = NULL;
+	est->complete = 0;
+}
+
+/* /moments/NAME_err of each quantity of /moments but t and gamma into out, buf 9 nt. */
+static int write_errors(const struct shcap_moments_source *src, const double *factor,
+                        const struct shcap_moments *res, const struct shcap_moments *rs,
+                        const struct shcap_moments *rt, double *buf, shcap_h5 *out)
+{
+	int st = 0;
+
+	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
+		char def[160];
+		if (!shcap_moments_available(src, q) || !strcmp(q->name, "t") ||
+		    !strcmp(q->name, "gamma"))
+			continue;
+		for (size_t i = 0; i < src->nt; i++)
+			for (int c = 0; c < q->ncomp; c++) {
+				size_t at = q->offset + c * sizeof(double);
+				double v = *(const double *)((const char *)&res[i] + at);
+				double vs = *(const double *)((const char *)&rs[i] + at);
+				double vt = *(const double *)((const char *)&rt[i] + at);
+				buf[i * q->ncomp + c] = shcap_estimate_error(v, vs, vt, factor[i]);
+			}
+		/* the time companion has no velocity of its own (shcap_moments_source) */
+		snprintf(def, sizeof def, "estimated absolute error of %s: F |Q - Q_pc| + "
+		         "|Q(x+G) - Q|%s", q->name, q->needs == SHCAP_MOMENTS_NEEDS_U ?
+		         " (the time part 0: x+G has no velocity)" : "");
+		st = write_quantity(src, q, "/moments", "_err", buf, def, out);
+	}
+	return st;
+}
+
+int shcap_moments_estimate_write(const struct shcap_moments_source *src,
+                                 const struct shcap_moments_estimate *est,
+                                 const struct shcap_moments *res,
+                                 const struct shcap_moments *res_space,
+                                 const struct shcap_moments *res_time, shcap_h5 *out)
+{
+	const char *E = "/moments/estimate";
+	double *buf = malloc(9 * src->nt * sizeof *buf);
+	int st;
+
+	if (!buf)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu states", src->nt);
+	st = shcap_h5_mkgroup(out, E);
+	st = st ? st : shcap_h5_set_int(out, E, "space_degree", est->space_degree, NULL);
+	st = st ? st : shcap_h5_set_string(out, E, "method", est->method);
+	st = st ? st : write_quantities(&est->space, res_space, "/moments/estimate/space", buf, out);
+	st = st ? st : write_quantities(&est->time, res_time, "/moments/estimate/time", buf, out);
+	st = st ? st : shcap_h5_write_doubles(out, "/moments/estimate/space_factor", 1, &src->nt,
+	                                      est->factor, "1");
+	st = st ? st : shcap_h5_set_string(out, "/moments/estimate/space_factor", "definition",
+	                                   "F = min(1, sqrt(tau_p/tau_pc)), tau_k the norm of "
+	                                   "the velocity's coefficients of degrees k-1 and k");
+	st = st ? st : write_errors(src, est->factor, res, res_space, res_time, buf, out);
 	free(buf);
 	return st;
 }

@@ -20,8 +20,9 @@
  *
  * A whole file (below): shcap_moments_source_read() finds what a run or a mesh file holds,
  * shcap_moments_measure() measures every stored state (in parallel, OpenMP) into memory,
- * shcap_moments_write() writes them as the group /moments of shcap(5). shcap-moments(1)
- * is those three calls apart from option parsing and the table of --tsv. */
+ * shcap_moments_write() writes them as the group /moments of shcap(5); the companions of
+ * a run's error estimate are sources too (shcap_moments_estimate_read), measured the same
+ * way. shcap-moments(1) is those calls apart from option parsing and the table of --tsv. */
 #ifndef SHCAP_MOMENTS_H
 #define SHCAP_MOMENTS_H
 
@@ -122,12 +123,19 @@ extern const struct shcap_moments_quantity shcap_moments_quantities[];
 extern const size_t shcap_moments_nquantities;
 
 /* What a file offers to measure: a run of shcap-step, or a bare mesh of shcap-mesh (its
- * initial state, measured once at t = 0, with no velocity and no load). */
+ * initial state, measured once at t = 0, with no velocity and no load); or a companion
+ * of the run's error estimate (below), its states in another group. */
 struct shcap_moments_source {
-	shcap_mesh *mesh;            /* /mesh, owned */
+	shcap_mesh *mesh;            /* /mesh (a companion's: at its degree), owned */
+	const char *group;           /* the states: "/state", or a companion's group */
+	const char *u_path;          /* their velocities: "/state/u", or the companion's */
 	int has_scene;               /* /scene present (par holds it): the load is computed */
-	int has_state;               /* /state present; else the mesh's initial state */
-	int has_u;                   /* /state/u present */
+	int has_state;               /* group present; else the mesh's initial state */
+	int has_u;                   /* u_path present */
+	/* u_path is another series' (the time companion's positions moved by its step
+	 * errors, with the run's velocities): u serves the stresslet's double layer, but
+	 * velocity, u_lat and u_slip are not these states' and are not available */
+	int borrowed_u;
 	struct shcap_run_params par; /* /scene, when has_scene */
 	size_t nt;                   /* states to measure, >= 1 */
 };
@@ -157,5 +165,44 @@ int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
  * commits out. */
 int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
                         const struct shcap_moments *res, int keep_state, shcap_h5 *out);
+
+/* ---- the error estimate of a run: /estimate in (shcap-step --estimate, estimate.h),
+ * /moments/estimate and /moments/NAME_err out (shcap(5)) ---- */
+
+/* The companions as sources measured like the run: space, the states /estimate/space
+ * of degree pc on /mesh truncated to pc (shcap_mesh_resize), with their own velocities;
+ * time, the states /estimate/time (the run's moved by its accumulated step errors) on
+ * /mesh, with the run's velocities /state/u borrowed. */
+struct shcap_moments_estimate {
+	int present;        /* /estimate exists */
+	int complete;       /* /estimate@complete is 1: the fields below are set */
+	char *status;       /* /estimate@status, NULL without it (malloc'ed) */
+	char *method;       /* /estimate@method (malloc'ed) */
+	int space_degree;   /* pc, /estimate@space_degree */
+	struct shcap_moments_source space, time;
+	double *factor;     /* [nt] /estimate/space_factor, F(t) of estimate.h */
+};
+
+/* Read /estimate of f, whose run src was read by _source_read: est->present and
+ * est->complete say whether there is an estimate to measure. Returns 0, or
+ * SHCAP_EFORMAT for a complete estimate whose companions are not the run's (another
+ * number of states or other times, a wrong shape, a degree not below the run's), est
+ * holding nothing to free. */
+int shcap_moments_estimate_read(shcap_h5 *f, const struct shcap_moments_source *src,
+                                struct shcap_moments_estimate *est);
+/* Free what _estimate_read allocated (NULL-safe, idempotent). */
+void shcap_moments_estimate_free(struct shcap_moments_estimate *est);
+
+/* Into out, after shcap_moments_write(): group /moments/estimate with attributes
+ * space_degree and method, the companions' quantities (res_space, res_time, measured
+ * by shcap_moments_measure) as /moments/estimate/space/NAME and time/NAME, the space
+ * factor /moments/estimate/space_factor, and for every quantity of /moments but t and
+ * gamma its estimated absolute error /moments/NAME_err, component by component
+ * shcap_estimate_error(Q, Q_space, Q_time, F(t)), same shape and units. */
+int shcap_moments_estimate_write(const struct shcap_moments_source *src,
+                                 const struct shcap_moments_estimate *est,
+                                 const struct shcap_moments *res,
+                                 const struct shcap_moments *res_space,
+                                 const struct shcap_moments *res_time, shcap_h5 *out);
 
 #endif
