@@ -37,7 +37,8 @@ static const double STRAIN[3][3] = { { 0.2, 0.1, 0 }, { 0.1, -0.3, 0.05 }, { 0, 
 
 struct run_spec {
 	double bump;     /* the run's coefficient of degree 5 (order 2) in y; 0: an ellipsoid */
-	double stretch;  /* G stretches x along x by stretch t; 0: G a translation */
+	double stretch;  /* G stretches x along x by stretch t and adds a ripple of degree 6
+	                    (stretch t to Y_6^-3 in y) to the translation; 0: a translation */
 	int complete;    /* /estimate@complete */
 	size_t nt_space; /* states of the space companion (NT: all of them) */
 };
@@ -97,6 +98,8 @@ static void run_state(const shcap_mesh *m, const struct run_spec *rs, double t, 
 	memcpy(xg, x, 3 * nc * sizeof *x);
 	for (size_t i = 1; i < nc; i++)
 		xg[i] *= 1 + rs->stretch * t;
+	/* and not only affinely (which would leave the centre's velocity as it was) */
+	xg[nc + shcap_sht_index(6, -3)] += rs->stretch * t;
 	translation(t, g);
 	for (int c = 0; c < 3; c++)
 		xg[c * nc] += g[c] * y00;
@@ -339,7 +342,8 @@ static void check_layout(shcap_h5 *g)
 	free(def), free(units), free(method);
 }
 
-/* A bumpy run (degree 5: the truncation to 4 changes it) moved by a stretch: the errors
+/* A bumpy run (degree 5: the truncation to 4 changes it) moved by a stretch and a ripple
+ * (which would move its centre with the run's velocity, were it measured): the errors
  * are those measured here state by state. */
 static void check_combination(void)
 {
@@ -361,7 +365,7 @@ static void check_combination(void)
 	st = st ? st : read_q(g, "/moments/d_hat_err", 1, got[2]);
 	st = st ? st : read_q(g, "/moments/dN_err", 1, got[3]);
 	st = st ? st : read_q(g, "/moments/velocity_err", 3, &vel[0][0]);
-	ok(!st, "bumpy run, G a stretch: moments with the estimate (%s)", st ? shcap_errmsg() : "ok");
+	ok(!st, "bumpy run, G a stretch and a ripple: moments with the estimate (%s)", st ? shcap_errmsg() : "ok");
 	if (st)
 		goto done;
 	for (size_t k = 0; k < NT; k++) {
