@@ -1044,8 +1044,8 @@ int shcap_moments_estimate_write(const struct shcap_moments_source *src,
 	st = st ? st : shcap_h5_write_doubles(out, "/moments/estimate/space_factor", 1, &src->nt,
 	                                      est->factor, "1");
 	st = st ? st : shcap_h5_set_string(out, "/moments/estimate/space_factor", "definition",
-	                                   "F = min(1, sqrt(tau_p/tau_pc)), tau_k the norm of "
-	                                   "the velocity's coefficients of degrees k-1 and k");
+	                                   "the space factor F of the run's velocity spectrum, "
+	                                   "/estimate/space_factor (shcap-step --estimate)");
 	st = st ? st : write_errors(src, est->factor, res, res_space, res_time, buf, out);
 	free(buf);
 	return st;

@@ -31,7 +31,7 @@ if [ -x "$helper" ] && "$helper" --write-run run.h5 2>log &&
 	report $? "centroid_err in a with its definition; /moments/estimate@space_degree 4"
 	h5ls mom.h5/estimate/time/x >/dev/null 2>&1 && ! h5ls mom.h5/state >/dev/null 2>&1
 	report $? "/estimate carried along like /run, /state dropped"
-	shcap-moments -q --tsv run.h5 >est.tsv && shcap-moments -q --tsv inc.h5 >inc.tsv &&
+	shcap-moments -q --tsv run.h5 >est.tsv && shcap-moments -q --tsv inc.h5 >inc.tsv 2>note &&
 		cmp -s est.tsv inc.tsv && ! grep -q _err est.tsv
 	report $? "--tsv: the same table with an estimate as without, no err columns"
 
@@ -85,12 +85,14 @@ else
 fi
 
 # --- end to end (shcap-step is this project's own tool: without --estimate the test fails) ---
-shcap-mesh -q -p 8 | shcap-step -q --estimate --ca 0.15 --omega 1.6667 --periods 2 -o run8.h5 2>log
-report $? "shcap-mesh -p 8 | shcap-step --estimate ... --periods 2"
+# one thread: the test's time does not hang on a second core being free
+shcap-mesh -q -p 8 | shcap-step -q --threads 1 --estimate --ca 0.15 --omega 1.6667 --periods 1 \
+	-o run8.h5 2>log
+report $? "shcap-mesh -p 8 | shcap-step --estimate ... --periods 1"
 shcap-moments -q -o mom8.h5 run8.h5 2>log && h5ls mom8.h5/moments/d_hat_err >/dev/null 2>&1 &&
 	h5ls mom8.h5/moments/estimate/space/d_hat >/dev/null 2>&1
 report $? "shcap-moments of it: /moments/d_hat_err and the companions' moments"
-shcap-lag -q mom8.h5 >e2e.tsv 2>log && test "$(head -n 1 e2e.tsv)" = "$header	$errcols" &&
+shcap-lag -q --skip-periods 0 mom8.h5 >e2e.tsv 2>log && test "$(head -n 1 e2e.tsv)" = "$header	$errcols" &&
 	awk -F '\t' 'NR == 2 { for (i = 1; i <= NF; i++) if ($i != $i + 0) exit 1
 		ok = $9 > 0 && $9 < $4 && $11 > 0 && $12 > 0 }
 		END { exit !(ok && NR == 2) }' e2e.tsv
