@@ -94,18 +94,38 @@ static int run_to(int method, double tol, double *x, double *g)
 	return r;
 }
 
+/* |a - b| (b may be NULL) over the coefficients of degrees n0 .. p of the three
+ * components of a degree-p field. */
+static double norm_from(int p, int n0, const double *a, const double *b)
+{
+	size_t nc = shcap_sht_ncoef(p);
+	double s = 0;
+
+	for (int c = 0; c < 3; c++)
+		for (size_t i = shcap_sht_ncoef(n0 - 1); n0 > 0 && i < nc; i++) {
+			double d = a[c * nc + i] - (b ? b[c * nc + i] : 0);
+			s += d * d;
+		}
+	for (int c = 0; c < 3 && n0 == 0; c++)
+		for (size_t i = 0; i < nc; i++) {
+			double d = a[c * nc + i] - (b ? b[c * nc + i] : 0);
+			s += d * d;
+		}
+	return sqrt(s);
+}
+
 static double norm(const double *a, const double *b, size_t n)
 {
-	double s = 0;
-	for (size_t i = 0; i < n; i++)
-		s += (a[i] - (b ? b[i] : 0)) * (a[i] - (b ? b[i] : 0));
-	return sqrt(s);
+	return norm_from((int)sqrt(n / 3.0) - 1, 0, a, b);
 }
 
 /* The sum of the step errors against the true error (a run at tol 1e-9): at least
  * half of it (the study's bound), at most 1000 times (the imex sum is the error of the
- * lower-order entry, larger by construction: measured 3.6 (imex4), 124 (imex2), 11 (rkf45)). The sum also leaves the
- * run itself unchanged, bit for bit. */
+ * lower-order entry, larger by construction: measured 3.1 (imex4), 120 (imex2), 11
+ * (rkf45)). In the stiff degrees 5-8 the imex sums are carried by the implicit part, so
+ * they decay as the true error does: within 30x (measured 2.1, 14, 10; without the
+ * carrying imex2's was 74x, and over two periods dN's time part read 85x). The sum also
+ * leaves the run itself unchanged, bit for bit. */
 static void test_error_sum(void)
 {
 	const int methods[] = { SHCAP_METHOD_IMEX4, SHCAP_METHOD_IMEX2, SHCAP_METHOD_RKF45 };
@@ -122,6 +142,10 @@ static void test_error_sum(void)
 		   memcmp(x, y, n * sizeof *x) == 0, "%s: the error sum leaves the run unchanged", name);
 		ok(est >= 0.5 * err && est <= 1000 * err, "%s tol %g: error sum %.3g against the "
 		   "true error %.3g (ratio %.3g, within 0.5..1000)", name, tols[i], est, err, est / err);
+		err = norm_from(8, 5, x, ref), est = norm_from(8, 5, g, NULL);
+		ok(est >= 0.5 * err && est <= 30 * err, "%s: its degrees 5-8 (the stiff membrane "
+		   "modes) %.3g against the true %.3g (ratio %.3g, within 0.5..30)", name, est, err,
+		   est / err);
 	}
 	free(ref);
 }
