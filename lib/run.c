@@ -90,6 +90,15 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	                    (st = shcap_h5_set_double(f, g, "operator_seconds", s->op_seconds, "s")) ||
 	                    (st = shcap_h5_set_double(f, g, "operator_bytes", s->op_bytes, "B"))))
 		return st;
+	/* what the estimate did (--estimate only; /estimate holds it all) */
+	if (r->estimate_degree > 0) {
+		char what[700];
+		snprintf(what, sizeof what, "space: companion at degree %d; time: step errors; %s",
+		         r->estimate_degree, r->estimate_status[0] ? r->estimate_status : "not made");
+		if ((st = shcap_h5_set_string(f, g, "estimate", what)) ||
+		    (st = shcap_h5_set_double(f, g, "estimate_seconds", r->estimate_seconds, "s")))
+			return st;
+	}
 	/* the viscosity contrast's integral equation (lambda != 1 only) */
 	if (r->solves && ((st = shcap_h5_set_int(f, g, "solves", r->solves, NULL)) ||
 	                  (st = shcap_h5_set_int(f, g, "iterations", r->iterations, NULL)) ||
@@ -377,6 +386,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 				st = march(&L, par, stop);
 	}
 	report_leg(&L, report);
+	report->estimate_degree = L.pc;
 	if (!st && par->estimate)
 		st = run_companion(f, mesh, L.pc, par, stop, report);
 	else if (L.g && L.n > 0 && st != SHCAP_EINTR) /* not resumable: the estimate says so */

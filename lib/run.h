@@ -35,6 +35,7 @@ struct shcap_run_report {
 	int iterations_max;
 	/* with an estimate (par->estimate): the companion's steps, evaluations, wall time
 	 * (in wall_seconds too) and outcome ("complete" or why not) */
+	int estimate_degree;
 	long estimate_steps, estimate_evals;
 	double estimate_seconds;
 	char estimate_status[600];
