@@ -18,4 +18,5 @@ plot x title "true = estimate" lc rgb "#444444" dt 1, \
      f u ($5 eq "d_hat_peak" ? $7 : 1/0):6 w p ls 1 title "D̂_peak", \
      f u ($5 eq "phase_lag" ? $7 : 1/0):6 w p ls 2 title "phase lag", \
      f u ($5 eq "u_lat_mean" ? $7 : 1/0):6 w p ls 3 title "mean U_lat", \
-     f u ($5 eq "shape" ? $7 : 1/0):6 w p ls 4 title "final shape (a)"
+     f u ($5 eq "shape" ? $7 : 1/0):6 w p ls 4 title "final shape (a)", \
+     f u ($5 eq "dN_mean" ? $7 : 1/0):6 w p ls 5 title "mean ΔN"

@@ -118,7 +118,7 @@ $(RESULTS)/failed.tsv: FORCE
 
 $(RESULTS)/convergence.tsv: $(wildcard $(ROWS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\test_d_hat_peak\test_phase_lag\test_u_lat_mean\test_shape\test_max\treference\n'; \
+	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\test_d_hat_peak\test_phase_lag\test_u_lat_mean\test_shape\test_max\treference\terr_dN_mean\test_dN_mean\n'; \
 	  cat $(wildcard $(CENTRAL:%=$(OUT)/row/%.tsv)) /dev/null | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"

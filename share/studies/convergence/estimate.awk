@@ -6,11 +6,11 @@
 # reference, not the case.
 BEGIN { FS = OFS = "\t"; OFMT = CONVFMT = "%.4g"
         print "scene", "p", "tol", "method", "quantity", "true", "estimate", "ratio", "case"
-        split("d_hat_peak phase_lag u_lat_mean shape", q, " ") }
+        split("d_hat_peak phase_lag u_lat_mean shape dN_mean", q, " ") }
 $17 != "nan" && $17 != "" {
     scene = $1; sub(/_p[0-9]+_tol.*_m[a-z0-9]+_n[0-9]+/, "", scene)
-    for (k = 1; k <= 4; k++) {
-        t = $(11 + k); e = $(16 + k)
+    for (k = 1; k <= 5; k++) {
+        t = k < 5 ? $(11 + k) : $23; e = k < 5 ? $(16 + k) : $24
         if (t == "nan" || e == "nan" || t + 0 < (k == 4 ? 1e-10 : 1e-9)) continue
         print scene, $2, $3, $4, q[k], t, e, (t > 0 ? e / t : "inf"), $1
     }

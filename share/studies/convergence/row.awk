@@ -8,12 +8,15 @@
 # time over the parameter sphere, sqrt(sum |c - c_ref|^2 / 4 pi), units a (the
 # reference's coefficients above the case's degree count in full).
 # Estimates: the shcap-lag line's *_err columns over the reference's value; for the
-# shape F |x - x_pc| + |x(moved) - x| in the same distance (estimate.h).
+# shape F |x - x_pc| + |x(moved) - x| in the same distance (estimate.h).  The mean
+# normal stress difference's error and estimate come last (columns 23, 24), after the
+# reference's name, so the older columns keep their numbers.
 BEGIN { FS = OFS = "\t"; OFMT = CONVFMT = "%.6g" }
 FILENAME != cur { cur = FILENAME; for (i = 1; i < ARGC; i++) if (ARGV[i] == FILENAME) f = i }
-f == 1 { rd = $4; rl = $5; ru = $6 }
+f == 1 { rd = $4; rl = $5; ru = $6; rn = $7 }
 f == 2 { rx[++nr] = $1 }
-f == 3 { d = $4; l = $5; u = $6; if (NF >= 12) { ed_e = $9; el_e = $10; eu_e = $11; has_est = 1 } }
+f == 3 { d = $4; l = $5; u = $6; dn = $7
+         if (NF >= 12) { ed_e = $9; el_e = $10; eu_e = $11; en_e = $12; has_est = 1 } }
 f == 4 { x[++nx] = $1 }
 f == 5 { run[$1] = $2 }
 f == 6 { xs[++ns] = $1 }
@@ -37,10 +40,10 @@ END {
     m = ed; if (el > m) m = el; if (eu > m) m = eu; if (es > m) m = es
     split(name, w, "_"); tol = w[5]; sub(/^tol/, "", tol); meth = w[6]; sub(/^m/, "", meth)
     if (has_est && ns > 0 && nt > 0) {
-        qd = div(ed_e, rd); ql = div(el_e, rl); qu = div(eu_e, ru)
+        qd = div(ed_e, rd); ql = div(el_e, rl); qu = div(eu_e, ru); qn = div(en_e, rn)
         qs = F * dist(x, nx, xs, ns) + dist(xt, nt, x, nx)
         qm = qd; if (ql > qm) qm = ql; if (qu > qm) qm = qu; if (qs > qm) qm = qs
-    } else qd = ql = qu = qs = qm = "nan"
+    } else qd = ql = qu = qs = qm = qn = "nan"
     print name, p, tol, meth, run["wall_seconds"], run["steps"], run["rejected"], run["rhs_evals"], \
-        d, l, u, ed, el, eu, es, m, qd, ql, qu, qs, qm, ref
+        d, l, u, ed, el, eu, es, m, qd, ql, qu, qs, qm, ref, rel(dn, rn), qn
 }

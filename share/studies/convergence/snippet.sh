@@ -75,7 +75,7 @@ H = 1.5, λ = 5; p = 8, 12, 16 at tol 1e-5 and p = 12 at tol 1e-3, each against 
 own reference at p = 20, tol 1e-7; λ = 5 against p = 16), was made with
 \`shcap-step --estimate\`.  Each point of
 \`share/studies/convergence/results/estimate-vs-true.png\` is one run and one quantity
-(D̂_peak, phase lag, mean U_lat, final shape): the error the run estimated for
+(D̂_peak, phase lag, mean U_lat, final shape, mean ΔN): the error the run estimated for
 itself against its difference from the reference (\`results/estimate.tsv\`; ratio =
 estimate/true, so below 1/2 the estimate understates by more than 2x).
 
