@@ -10,8 +10,16 @@
 #     h   initial height (inf: --no-wall)  p   degree of the mesh
 #     tol --tol of shcap-step         m   --method of shcap-step
 #     n   periods (oscillating shear) te  final time (steady shear, om0)
-#     lam --lambda of shcap-step, the viscosity ratio inside/outside (optional, last;
+#     lam --lambda of shcap-step, the viscosity ratio inside/outside (optional;
 #         absent: lambda = 1, so a name without it is the paper's fluid pairing)
+#     kb  --bending of shcap-step, the bending modulus (optional; absent: 0, none)
+#     sh  the initial shape (optional; absent: the sphere; rbc: shcap-mesh --shape rbc
+#         --reference initial, the Evans-Fung red cell lying flat, stress-free)
+#
+# The optional keys come last, in this order, each only when it is not its default,
+# so a name made before a key existed is still the name of the same run:
+#
+#     ca0.15_om1.6667_h2_p8_tol1e-5_mrkf45_n1_kb0.01_shrbc
 #
 # so one pattern rule runs any case, `make out/run/NAME.h5` runs one by hand, and the
 # name says what a file holds.  Every run is `shcap-mesh | shcap-step` into
@@ -45,15 +53,22 @@ SLURM_EXTRA     ?=
 kv        = $(patsubst $(1)%,%,$(filter $(1)%,$(subst _, ,$(2))))
 # Options of shcap-mesh and shcap-step for a case name; ESTIMATE=1 adds --estimate to
 # every run (the convergence study validates the estimate).
-mesh_args = -p $(call kv,p,$(1)) --height $(if $(filter inf,$(call kv,h,$(1))),2,$(call kv,h,$(1)))
+mesh_args = -p $(call kv,p,$(1)) --height $(if $(filter inf,$(call kv,h,$(1))),2,$(call kv,h,$(1))) \
+  $(call shape_args,$(call kv,sh,$(1)))
+# The mesh options of a shape key (only rbc so far: a shape whose options hold ',' or
+# ':' would not survive a case name).
+shape_args = $(if $(1),$(if $(filter rbc,$(1)),--shape rbc --reference initial,$(error unknown shape key sh$(1))))
 step_args = --ca $(call kv,ca,$(1)) \
   $(if $(filter 0,$(call kv,om,$(1))),--t-end $(call kv,te,$(1)),--omega $(call kv,om,$(1)) --periods $(call kv,n,$(1))) \
   --tol $(call kv,tol,$(1)) --method $(call kv,m,$(1)) $(if $(filter inf,$(call kv,h,$(1))),--no-wall) \
-  $(if $(call kv,lam,$(1)),--lambda $(call kv,lam,$(1))) $(if $(filter 1,$(ESTIMATE)),--estimate)
-# $(call case,CA,OMEGA,H,P,TOL,METHOD,PERIODS,TEND[,LAMBDA]): a case name (TEND only for
-# OMEGA 0; LAMBDA empty or 1: no lam key, the name of the same run before lambda existed).
+  $(if $(call kv,lam,$(1)),--lambda $(call kv,lam,$(1))) $(if $(call kv,kb,$(1)),--bending $(call kv,kb,$(1))) \
+  $(if $(filter 1,$(ESTIMATE)),--estimate)
+# $(call case,CA,OMEGA,H,P,TOL,METHOD,PERIODS,TEND[,LAMBDA[,KB[,SHAPE]]]): a case name
+# (TEND only for OMEGA 0).  The optional ones add their key only off their default, so
+# the name is that of the same run before the key existed: LAMBDA empty or 1 (no lam),
+# KB empty or 0 (no kb), SHAPE empty or sphere (no sh).
 # (No key is the start of another: kv picks a key's pair by that prefix.)
-case      = ca$(1)_om$(2)_h$(3)_p$(4)_tol$(5)_m$(6)_$(if $(filter 0,$(2)),te$(8),n$(7))$(if $(filter-out 1,$(9)),_lam$(9))
+case      = ca$(1)_om$(2)_h$(3)_p$(4)_tol$(5)_m$(6)_$(if $(filter 0,$(2)),te$(8),n$(7))$(if $(filter-out 1,$(9)),_lam$(9))$(if $(filter-out 0,$(10)),_kb$(10))$(if $(filter-out sphere,$(11)),_sh$(11))
 
 .SUFFIXES:
 .DELETE_ON_ERROR:
