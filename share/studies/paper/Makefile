@@ -3,7 +3,8 @@
 #
 #   make            the full study (p, tol from share/studies/convergence), into results-full/
 #   make quick      a reduced study (p = 8, 4 periods, 77 cases), into results-quick/:
-#                   measured 249 s with -j2 on the 2-core machine (479 s of solver time)
+#                   measured 10 min with -j1 on the shared 2-core machine (568 s of
+#                   solver time, 69 s of it the error estimate's companions)
 #   make -j2 ...    two runs at a time, one thread each (THREADS=1)
 #   make slurm      a Slurm job array of the runs (SET=quick for the reduced study)
 #   make lambda     new physics beyond the paper (which has lambda = 1): the viscosity
@@ -20,6 +21,12 @@ include $(HERE)/../study.mk
 SET    ?= full
 METHOD ?= imex4
 OM53    = 1.6667
+# Every run estimates its own discretisation error (shcap-step --estimate, validated in
+# share/studies/convergence): the report gives each number its error bar.  A run made
+# before, without it, is still up to date (the name does not say): its numbers have none
+# until it is removed and run again.  ESTIMATE=0 runs without (the companion costs about
+# 0.15 of a run).
+ESTIMATE ?= 1
 
 ifeq ($(SET),lambda)
 # The viscosity ratio: the quick study's settings, p = 8 and tol 1e-4 (share/studies/
@@ -147,26 +154,30 @@ report: $(REPORT_MD)
 list:
 	@for c in $(CASES); do echo $$c; done
 
-# One line per case: its name, the shcap-lag line and how the run went (the integral
-# equation's solves and GMRES iterations last: 0 at lambda = 1).
+# One line per case: its name, the shcap-lag line's results, how the run went (the
+# integral equation's solves and GMRES iterations: 0 at lambda = 1), and last the four
+# estimated errors of the results (shcap-lag puts them after periods_used; here they go
+# at the end so that no column moves), nan for a run without an estimate.
 $(LAGDIR)/%.tsv: $(OUT)/mom/%.h5
 	@mkdir -p $(@D)
-	@{ printf '%s\t' $*; $(LAG) -q --skip-periods $(SKIP) --no-header $< | tr -d '\n'; \
-	  $(H5ATTRS) $(OUT)/run/$*.h5 /run | $(AWK) -F'\t' '{ v[$$1] = $$2 } \
-	  END { printf "\t%s\t%s\t%s\t%s\t%d\t%d\t%d\n", v["wall_seconds"], v["steps"], v["rhs_evals"], v["volume_drift"], \
-	    v["solves"], v["iterations"], v["iterations_max"] }'; } > $@.tmp
+	@lag=$$($(LAG) -q --skip-periods $(SKIP) --no-header $<) || exit 1; \
+	  $(H5ATTRS) $(OUT)/run/$*.h5 /run | $(AWK) -F'\t' -v name=$* -v lag="$$lag" '{ v[$$1] = $$2 } \
+	  END { n = split(lag, l, "\t"); printf "%s", name; for (i = 1; i <= 8; i++) printf "\t%s", l[i]; \
+	    printf "\t%s\t%s\t%s\t%s\t%d\t%d\t%d", v["wall_seconds"], v["steps"], v["rhs_evals"], v["volume_drift"], \
+	      v["solves"], v["iterations"], v["iterations_max"]; \
+	    for (i = 9; i <= 12; i++) printf "\t%s", (n >= 12 ? l[i] : "nan"); printf "\n" }' > $@.tmp
 	@mv $@.tmp $@
 
-# cases.tsv: every case of the set; series.tsv: the time series of the figures.
+# cases.tsv: every case of the set (the errors last); series.tsv: the time series of the figures.
 $(RESULTS)/failed.tsv: FORCE
 	$(call failures,$(CASES),$@)
 
 $(RESULTS)/cases.tsv: $(wildcard $(LAGS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\tvolume_drift\n'; \
+	@{ printf 'case\tca\tomega\theight\twall\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\tvolume_drift\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err\n'; \
 	  cat $(wildcard $(LAGS)) /dev/null | $(AWK) -F'\t' -v OFS='\t' '{ w = ($$1 ~ /_hinf_/) ? 0 : 1; \
 	    h = w ? $$4 : "inf"; print $$1, $$2, $$3, h, w, "$(P)", "$(TOL)", "$(METHOD)", \
-	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12, $$13 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
+	    $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12, $$13, $$17, $$18, $$19, $$20 }' | sort -t "$$(printf '\t')" -k3,3g -k4,4g -k2,2g; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
@@ -194,12 +205,12 @@ $(RESULTS)/series.tsv: $(wildcard $(CASES_TS:%=$(OUT)/mom/%.h5)) $(HERE)/series.
 # without it), sorted by p, tol, lambda and Ca.
 $(RESULTS)/lambda.tsv: $(wildcard $(LAGS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tlambda\tca\tomega\theight\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\tvolume_drift\tsolves\titerations\titerations_max\n'; \
+	@{ printf 'case\tlambda\tca\tomega\theight\tp\ttol\tmethod\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used\twall_seconds\tsteps\trhs_evals\tvolume_drift\tsolves\titerations\titerations_max\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err\n'; \
 	  cat $(wildcard $(LAGS)) /dev/null | $(AWK) -F'\t' -v OFS='\t' '{ l = 1; p = ""; tol = ""; m = ""; \
 	    nw = split($$1, w, "_"); for (i = 1; i <= nw; i++) { \
 	      if (w[i] ~ /^lam/) l = substr(w[i], 4); else if (w[i] ~ /^tol/) tol = substr(w[i], 4); \
 	      else if (w[i] ~ /^p/) p = substr(w[i], 2); else if (w[i] ~ /^m/) m = substr(w[i], 2) } \
-	    print $$1, l, $$2, $$3, $$4, p, tol, m, $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12, $$13, $$14, $$15, $$16 }' | \
+	    print $$1, l, $$2, $$3, $$4, p, tol, m, $$5, $$6, $$7, $$8, $$9, $$10, $$11, $$12, $$13, $$14, $$15, $$16, $$17, $$18, $$19, $$20 }' | \
 	  sort -t "$$(printf '\t')" -k6,6g -k7,7g -k2,2g -k3,3g; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"
