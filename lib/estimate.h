@@ -27,7 +27,8 @@
 #define SHCAP_ESTIMATE_BETA 0.75 /* the power of the spectrum's fall (above) */
 
 /* The companion's degree for a run of degree p: max(4, ceil(p/2)) (a cost of about
- * 0.15 of the run's, as a run costs about p^3), or -1 when p < SHCAP_ESTIMATE_PMIN. */
+ * 0.15 of the run's, as a run costs about p^3), or -1 when p < SHCAP_ESTIMATE_PMIN.
+ * (shcap-step moves a companion that stops two degrees up, lib/run.c.) */
 int shcap_estimate_degree(int p);
 
 /* F above from the run's velocity coefficients u (3 x (p+1)^2, component-major, sht.h

@@ -631,6 +631,19 @@ static int unlink_existing(shcap_h5 *f, const char *path)
 	return 0;
 }
 
+int shcap_h5_remove(shcap_h5 *f, const char *path)
+{
+	int st;
+
+	if ((st = writable(f)) || (st = check_path(path)))
+		return st;
+	if (!exists(f->fid, path))
+		return 0;
+	if (H5Ldelete(f->fid, path, H5P_DEFAULT) < 0)
+		return shcap_h5_error(SHCAP_EIO, "cannot remove %s", path);
+	return 0;
+}
+
 int shcap_h5_mkgroup(shcap_h5 *f, const char *path)
 {
 	hid_t lcpl = -1, g = -1;

@@ -76,6 +76,8 @@ const char *shcap_h5_tmpname(const shcap_h5 *f);
 int shcap_h5_has(shcap_h5 *f, const char *path);
 /* Create group path and any missing parents; an existing group is fine. */
 int shcap_h5_mkgroup(shcap_h5 *f, const char *path);
+/* Remove the group or dataset at path (nothing when there is none), of a writer. */
+int shcap_h5_remove(shcap_h5 *f, const char *path);
 /* Copy object path (a group with all it holds) from src to the same path in dst,
  * replacing what dst had there. */
 int shcap_h5_copy(shcap_h5 *src, const char *path, shcap_h5 *dst);

@@ -177,8 +177,9 @@ static int estimate_create(struct leg *L, const struct shcap_run_params *par)
 	char method[160];
 	int st;
 
-	snprintf(method, sizeof method, "companion at degree %d, its difference scaled by "
-	         "sqrt(tau_p/tau_pc); accumulated step error estimates", L->pc);
+	snprintf(method, sizeof method, "companion at degree space_degree, its difference "
+	         "scaled by (tau_p/tau_pc)^%g; accumulated step error estimates",
+	         SHCAP_ESTIMATE_BETA);
 	if ((st = shcap_h5_mkgroup(L->f, EST)) ||
 	    (st = shcap_h5_set_string(L->f, EST, "method", method)) ||
 	    (st = shcap_h5_set_int(L->f, EST, "space_degree", L->pc, NULL)) ||
@@ -305,19 +306,37 @@ static int march(struct leg *L, const struct shcap_run_params *par,
 	return st;
 }
 
-/* The companion of the estimate: the mesh at degree pc, the same scene, tolerance and
- * outputs, no top-degree limit (a low degree piles energy there by design; its volume
- * drift still stops it). Records its outcome in /estimate. A companion that stops
- * leaves the run complete and the estimate incomplete (@complete 0, @status why). */
-static int run_companion(shcap_h5 *f, const shcap_mesh *mesh, int pc,
+/* The space factor of every stored state for the companion's degree pc, rewritten
+ * (a companion that moved up a degree changes it). */
+static int rewrite_space_factor(shcap_h5 *f, const shcap_mesh *mesh, int pc)
+{
+	size_t n, nc = 3 * mesh->ncoef;
+	double *u = malloc(nc * sizeof *u), F;
+	int st;
+
+	if (!u)
+		return shcap_error(SHCAP_ENOMEM, "no memory for a velocity");
+	if (!(st = shcap_state_count(f, &n)))
+		st = shcap_h5_series_truncate(f, EST_F, 0);
+	for (size_t i = 0; i < n && !st; i++) {
+		if ((st = shcap_h5_series_read_row(f, "/state/u", i, u, nc)))
+			break;
+		F = shcap_estimate_space_factor(mesh->p, pc, u);
+		st = shcap_h5_series_append(f, EST_F, &F, 1);
+	}
+	free(u);
+	return st;
+}
+
+/* One companion at degree pc: stepped from its first state, or from the last one a
+ * resumed run stored. */
+static int companion_leg(shcap_h5 *f, const shcap_mesh *mesh, int pc,
                          const struct shcap_run_params *par, volatile sig_atomic_t *stop,
                          struct shcap_run_report *report)
 {
 	struct shcap_stepper_limits lim = par->limits;
 	shcap_mesh *mc = NULL;
 	struct leg L = { 0 };
-	double t0 = now();
-	char status[600] = "complete";
 	int st;
 
 	lim.max_top_energy = INFINITY;
@@ -326,16 +345,48 @@ static int run_companion(shcap_h5 *f, const shcap_mesh *mesh, int pc,
 	    !(st = start_companion(&L, par)))
 		st = march(&L, par, stop);
 	if (L.stp) {
-		report->estimate_steps = shcap_stepper_stats(L.stp)->steps;
-		report->estimate_evals = shcap_stepper_stats(L.stp)->rhs_evals;
+		report->estimate_steps += shcap_stepper_stats(L.stp)->steps;
+		report->estimate_evals += shcap_stepper_stats(L.stp)->rhs_evals;
 	}
-	report->estimate_seconds = now() - t0;
-	if (st)
-		snprintf(status, sizeof status, "companion at degree %d: %s: %s", pc,
-		         shcap_strerror(st), shcap_errmsg());
-	snprintf(report->estimate_status, sizeof report->estimate_status, "%s", status);
 	leg_free(&L);
 	shcap_mesh_free(mc);
+	return st;
+}
+
+/* The companion of the estimate: the mesh at degree pc, the same scene, tolerance and
+ * outputs, no top-degree limit (a low degree piles energy there by design; its volume
+ * drift still stops it). A companion that stops on an instability is tried once more
+ * two degrees up (still below p - 1): a large deformation that degree pc cannot hold.
+ * Records its outcome in /estimate; a companion that stops there too leaves the run
+ * complete and the estimate incomplete (@complete 0, @status why). */
+static int run_companion(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap_run_params *par,
+                         volatile sig_atomic_t *stop, struct shcap_run_report *report)
+{
+	double t0 = now();
+	char status[600] = "complete";
+	long pc;
+	int st;
+
+	if ((st = shcap_h5_get_int(f, EST, "space_degree", &pc)))
+		return st;
+	st = companion_leg(f, mesh, (int)pc, par, stop, report);
+	if (st == SHCAP_EUNSTABLE && pc + 2 <= mesh->p - 2) {
+		snprintf(status, sizeof status, "%s", shcap_errmsg());
+		pc += 2;
+		if ((st = shcap_h5_remove(f, EST_SPACE)) ||
+		    (st = shcap_h5_set_int(f, EST, "space_degree", pc, NULL)) ||
+		    (st = shcap_h5_set_string(f, EST, "moved_up", status)) ||
+		    (st = rewrite_space_factor(f, mesh, (int)pc)))
+			return st;
+		st = companion_leg(f, mesh, (int)pc, par, stop, report);
+		snprintf(status, sizeof status, "complete");
+	}
+	report->estimate_degree = (int)pc;
+	report->estimate_seconds += now() - t0;
+	if (st)
+		snprintf(status, sizeof status, "companion at degree %ld: %s: %s", pc,
+		         shcap_strerror(st), shcap_errmsg());
+	snprintf(report->estimate_status, sizeof report->estimate_status, "%s", status);
 	/* an interrupted companion resumes; any other stop is the estimate's outcome */
 	if (st == SHCAP_EINTR)
 		return st;
@@ -388,7 +439,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 	report_leg(&L, report);
 	report->estimate_degree = L.pc;
 	if (!st && par->estimate)
-		st = run_companion(f, mesh, L.pc, par, stop, report);
+		st = run_companion(f, mesh, par, stop, report);
 	else if (L.g && L.n > 0 && st != SHCAP_EINTR) /* not resumable: the estimate says so */
 		shcap_h5_set_string(f, EST, "status", "not made: the run stopped");
 	report->wall_seconds = now() - t0;

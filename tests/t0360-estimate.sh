@@ -6,7 +6,8 @@
 # analyse the sphere on different grids), the moved states start at the run's initial
 # state and drift from it by the accumulated step errors (between 1e-9 and 1e-3 a
 # here), and a space factor in (0, 1] at every output; --estimate needs p >= 6 (exit 2,
-# no output); an interrupted run resumes its estimate: /state and the companion bit for
+# no output); a companion stopped by the volume bound moves two degrees up; an
+# interrupted run resumes its estimate: /state and the companion bit for
 # bit, the moved states to round-off (they are stored as x + G and G is recovered by a
 # subtraction); a partial run is resumed with --estimate exactly when it has one
 # (exit 2 otherwise, the partial's states untouched). TAP on stdout.
@@ -53,6 +54,23 @@ report $? "moved states: row 0 the initial state, the last $(cat log)"
 h5dump -A 0 -y -w 0 -d /estimate/space_factor est.h5 | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]' |
 	awk '{ n++; if (!($1 > 0 && $1 <= 1)) bad++ } END { exit !(n == 11 && !bad) }'
 report $? "space factors: 11, each in (0, 1]"
+
+# a companion that stops (here on a volume bound its degree cannot keep, 1e-5) moves
+# two degrees up, records why, and its space factors follow it
+check "the scene with --estimate and --max-volume-drift 1e-5" \
+	shcap-step $SCENE --estimate --max-volume-drift 1e-5 -o up.h5 m8.h5
+d=$(attr up.h5 /estimate/space_degree) c=$(attr up.h5 /estimate/complete) w=$(attr up.h5 /estimate/moved_up)
+case $w in *"volume drift"*) w=1 ;; *) w=0 ;; esac
+if [ "$d" = 6 ] && [ "$c" = 1 ] && [ $w = 1 ]; then
+	ok "the companion moved up to degree 6 (the volume bound stopped degree 4), complete"
+else nok "the companion moved up to degree 6, complete" "degree '$d' complete '$c' $(attr up.h5 /estimate/moved_up)"; fi
+check "shcap-mesh -p 6" shcap-mesh -q -p 6 -o m6.h5
+check "the scene from the degree-6 mesh" shcap-step $SCENE --max-top-energy 1 --max-volume-drift 1e-5 -o c6.h5 m6.h5
+check "the moved-up companion is that run, to 1e-9 (h5diff -d)" h5diff -d 1e-9 c6.h5 up.h5 /state/x /estimate/space/x
+if ! h5diff -q est.h5 up.h5 /estimate/space_factor /estimate/space_factor >/dev/null 2>&1 &&
+   [ "$(h5ls up.h5/estimate/space_factor | sed -n 's/.*{\([0-9]*\)\/Inf}.*/\1/p')" = 11 ]; then
+	ok "its 11 space factors rewritten for degree 6"
+else nok "its 11 space factors rewritten for degree 6"; fi
 
 # degree below 6: refused before any work
 check "shcap-mesh -p 5" shcap-mesh -q -p 5 -o m5.h5
