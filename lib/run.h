@@ -42,9 +42,12 @@ struct shcap_run_report {
 };
 
 /* The relative residual to which a run solves the integral equation of a viscosity
- * contrast (capsule.h) for the per-step error bound tol: 0.1 tol (velocities are of
- * order 1 in units a gamma_max and move the surface by a fraction of that per step),
- * within [1e-12, 1e-3]; 1e-6 at the default tol. */
+ * contrast (capsule.h) for the per-step error bound tol: 0.01 tol, within [1e-12,
+ * 1e-3]; 1e-7 at the default tol. The step's error control does not see the solve's
+ * error, which acts on every step alike and so adds up: at 0.1 tol it set the mean
+ * migration's error at lambda = 5, tol 1e-3, p 12 to 14 % (share/studies/convergence,
+ * where the run's error estimate missed it), at 0.01 tol 0.25 %, for 1.5 times the
+ * GMRES iterations and 13 % more time. */
 double shcap_run_solve_tol(double tol);
 
 /* Run the scene from the mesh's initial state (or, with resume, from the last state

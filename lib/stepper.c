@@ -78,6 +78,24 @@ static int alloc_gsl(shcap_stepper *st)
 	return 0;
 }
 
+/* The linearised operator (sphereop.h) of the capsule, its cost in the stats. */
+static int measure_operator(shcap_stepper *st)
+{
+	shcap_capsule *cap = st->cap;
+	struct timespec t0, t1;
+
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	st->op = shcap_sphereop_alloc(st->p, shcap_capsule_fine_degree(cap),
+	                              shcap_capsule_reference(cap), shcap_capsule_scene(cap));
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	if (!st->op)
+		return SHCAP_ENOMEM;
+	st->stats.op_evals = shcap_sphereop_evals(st->op);
+	st->stats.op_bytes = (double)shcap_sphereop_bytes(st->op);
+	st->stats.op_seconds = (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
+	return 0;
+}
+
 shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
                                    const struct shcap_stepper_limits *limits)
 {
@@ -109,17 +127,7 @@ shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
 	st->save = st->y2 + st->n, st->table = st->save + st->n;
 	if (method >= SHCAP_METHOD_IMEX2) {
 		st->order = 2 + method - SHCAP_METHOD_IMEX2;
-		struct timespec t0, t1;
-		clock_gettime(CLOCK_MONOTONIC, &t0);
-		st->op = shcap_sphereop_alloc(p, shcap_capsule_fine_degree(cap),
-		                              shcap_capsule_reference(cap), shcap_capsule_scene(cap));
-		clock_gettime(CLOCK_MONOTONIC, &t1);
-		s = st->op ? 0 : 1;
-		if (st->op) {
-			st->stats.op_evals = shcap_sphereop_evals(st->op);
-			st->stats.op_bytes = (double)shcap_sphereop_bytes(st->op);
-			st->stats.op_seconds = (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
-		}
+		s = measure_operator(st);
 	} else {
 		s = alloc_gsl(st);
 	}
@@ -155,9 +163,11 @@ const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st)
 	return &st->stats;
 }
 
-void shcap_stepper_set_error_sum(shcap_stepper *st, double *g)
+int shcap_stepper_set_error_sum(shcap_stepper *st, double *g)
 {
 	st->err_sum = g;
+	/* the explicit methods measure the operator that carries the sum */
+	return g && !st->op ? measure_operator(st) : 0;
 }
 
 /* g += a - b over the state, for an accepted step's error estimate. */
@@ -240,8 +250,14 @@ static int advance_gsl(shcap_stepper *st, double *t, double t1, double *x, doubl
 		if (*t < t1 && t1 - *t <= 1e-12 * fmax(1, fabs(t1)))
 			*t = t1;
 		r = check_step(st, t_old, t, x, *t - t_old);
-		if (!r && st->err_sum) /* the embedded pair's difference of the accepted step */
-			add_error(st, st->evo->yerr, NULL);
+		/* the sum carried through the step by the linearised operator in the frame of
+		 * the new state, then the embedded pair's difference of the accepted step */
+		if (!r && st->err_sum) {
+			double R[9];
+			if (!(r = shcap_sphereop_frame(st->op, x, R)) &&
+			    !(r = shcap_sphereop_solve(st->op, *t - t_old, R, st->err_sum)))
+				add_error(st, st->evo->yerr, NULL);
+		}
 		if (*t >= t1) /* the last step was clipped to land on t1: keep the pace */
 			*h = fmax(*h, h_old);
 		if (!r && stop && *stop)

@@ -71,11 +71,12 @@ const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st);
  * embedded pair of the explicit methods; of the last two extrapolation entries,
  * T_{k,k-1} - T_{k,k}, of the imex methods: an upper estimate) to g (3 x (p+1)^2, not
  * owned), a running sum of the local errors: the time part of an error estimate
- * (estimate.h). The imex methods first carry g through the step by their implicit
- * part, g <- (I - h L)^-1 g, as the global error is carried (its stiff membrane modes
- * decay within a few steps, its rigid and slow modes stay); the explicit methods,
- * without an operator, add only. NULL (the default) adds nothing. */
-void shcap_stepper_set_error_sum(shcap_stepper *st, double *g);
+ * (estimate.h). Each step first carries g by the linearised operator (sphereop.h),
+ * g <- (I - h L)^-1 g, as the global error is carried (its stiff membrane modes decay
+ * within a few steps, its rigid and slow modes stay): the imex methods' own operator;
+ * the explicit methods measure one here (its cost in the stats' op_*). NULL (the
+ * default) adds nothing. Returns 0, or the status of measuring the operator. */
+int shcap_stepper_set_error_sum(shcap_stepper *st, double *g);
 /* Optional callback after each accepted step (progress display). */
 void shcap_stepper_set_progress(shcap_stepper *st,
                                 void (*fn)(void *ctx, double t,

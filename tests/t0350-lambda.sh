@@ -6,7 +6,8 @@
 # 2 lambda/(1 + lambda)) and as lambda -> infinity (the rigid motions, 2/(1 + lambda)),
 # and the Wielandt deflation keeps GMRES's iterations bounded at both ends.
 # /run@iterations_max stays at most 8 and /run@iterations per /run@solves at most 6:
-# measured 6 and 4.4 to 4.9 at every lambda (GMRES to 0.1 --tol, --tol 1e-5); with the
+# measured 7 and 4.7 to 5.2 at every lambda (GMRES to 0.01 --tol, --tol 1e-5; 6 and 4.4
+# to 4.9 at 0.1 --tol); with the
 # deflation taken out of the operator and of the solution (lib/bie.c, a scratch copy)
 # 10 and 7.5 at lambda 0.01, 7 and 6.3 at 0.1, 9 and 6.6 at 10, 11 and 8.9 at 100, 13
 # and 11 at 1000. TAP on stdout.

@@ -83,11 +83,10 @@ static int run_to(int method, double tol, double *x, double *g)
 	shcap_capsule *cap = shcap_capsule_alloc(p, 2 * p, x, &sc);
 	shcap_stepper *st = cap ? shcap_stepper_alloc(cap, method, tol, NULL) : NULL;
 	if (st) {
-		if (g) {
+		if (g)
 			memset(g, 0, 3 * nc * sizeof *g);
-			shcap_stepper_set_error_sum(st, g);
-		}
-		r = shcap_stepper_advance(st, &t, 0.5, x, &h, NULL);
+		r = g && shcap_stepper_set_error_sum(st, g) ? 1
+		                                          : shcap_stepper_advance(st, &t, 0.5, x, &h, NULL);
 	}
 	shcap_stepper_free(st);
 	shcap_capsule_free(cap);
@@ -121,11 +120,11 @@ static double norm(const double *a, const double *b, size_t n)
 
 /* The sum of the step errors against the true error (a run at tol 1e-9): at least
  * half of it (the study's bound), at most 1000 times (the imex sum is the error of the
- * lower-order entry, larger by construction: measured 3.1 (imex4), 120 (imex2), 11
- * (rkf45)). In the stiff degrees 5-8 the imex sums are carried by the implicit part, so
- * they decay as the true error does: within 30x (measured 2.1, 14, 10; without the
- * carrying imex2's was 74x, and over two periods dN's time part read 85x). The sum also
- * leaves the run itself unchanged, bit for bit. */
+ * lower-order entry, larger by construction: measured 3.1 (imex4), 120 (imex2), 3.1
+ * (rkf45)). In the stiff degrees 5-8 the sums are carried by the linearised operator,
+ * so they decay as the true error does: within 30x (measured 2.1, 14, 2.5; without the
+ * carrying imex2's was 74x and rkf45's 10x, and over two periods dN's time part read
+ * 85x). The sum also leaves the run itself unchanged, bit for bit. */
 static void test_error_sum(void)
 {
 	const int methods[] = { SHCAP_METHOD_IMEX4, SHCAP_METHOD_IMEX2, SHCAP_METHOD_RKF45 };
