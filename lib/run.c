@@ -47,7 +47,7 @@ static double now(void)
 
 double shcap_run_solve_tol(double tol)
 {
-	return fmin(fmax(0.01 * tol, 1e-12), 1e-3);
+	return fmin(fmax(0.001 * tol, 1e-12), 1e-3);
 }
 
 /* "20:251 24:215 28:83 32:1": each quadrature degree and the evaluations that used it. */

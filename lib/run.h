@@ -42,12 +42,13 @@ struct shcap_run_report {
 };
 
 /* The relative residual to which a run solves the integral equation of a viscosity
- * contrast (capsule.h) for the per-step error bound tol: 0.01 tol, within [1e-12,
- * 1e-3]; 1e-7 at the default tol. The step's error control does not see the solve's
- * error, which acts on every step alike and so adds up: at 0.1 tol it set the mean
- * migration's error at lambda = 5, tol 1e-3, p 12 to 14 % (share/studies/convergence,
- * where the run's error estimate missed it), at 0.01 tol 0.25 %, for 1.5 times the
- * GMRES iterations and 13 % more time. */
+ * contrast (capsule.h) for the per-step error bound tol: 0.001 tol, within [1e-12,
+ * 1e-3]; 1e-8 at the default tol. The step's error control does not see the solve's
+ * error, which acts on every step alike and adds up, and the residual is relative to
+ * the whole right-hand side, of order 1, where the mean migration is 1e-3 of it: at
+ * lambda = 5, tol 1e-3, p 12 (share/studies/convergence, where the run's own error
+ * estimate missed it) the mean migration's error was 14 % at 0.1 tol, 0.25 % at
+ * 0.01 tol and 0.014 % at 0.001 tol, for 1.5, 2.3 and 3.4 GMRES iterations a solve. */
 double shcap_run_solve_tol(double tol);
 
 /* Run the scene from the mesh's initial state (or, with resume, from the last state
