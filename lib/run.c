@@ -47,7 +47,7 @@ static double now(void)
 
 double shcap_run_solve_tol(double tol)
 {
-	return fmin(fmax(0.001 * tol, 1e-12), 1e-3);
+	return fmax(fmin(0.1 * tol, 1e-6), 1e-12);
 }
 
 /* "20:251 24:215 28:83 32:1": each quadrature degree and the evaluations that used it. */

@@ -42,13 +42,14 @@ struct shcap_run_report {
 };
 
 /* The relative residual to which a run solves the integral equation of a viscosity
- * contrast (capsule.h) for the per-step error bound tol: 0.001 tol, within [1e-12,
- * 1e-3]; 1e-8 at the default tol. The step's error control does not see the solve's
- * error, which acts on every step alike and adds up, and the residual is relative to
- * the whole right-hand side, of order 1, where the mean migration is 1e-3 of it: at
- * lambda = 5, tol 1e-3, p 12 (share/studies/convergence, where the run's own error
- * estimate missed it) the mean migration's error was 14 % at 0.1 tol, 0.25 % at
- * 0.01 tol and 0.014 % at 0.001 tol, for 1.5, 2.3 and 3.4 GMRES iterations a solve. */
+ * contrast (capsule.h) for the per-step error bound tol: 0.1 tol (velocities are of
+ * order 1 in units a gamma_max and move the surface by a fraction of that per step),
+ * at most 1e-6 and at least 1e-12; 1e-6 at the default tol. The cap: the step's error
+ * control does not see the solve's error, which acts on every step alike and adds up,
+ * and the residual is relative to the whole right-hand side, of order 1, where the
+ * mean migration is 1e-3 of it; at lambda = 5, tol 1e-3, p 12 (share/studies/
+ * convergence, where the run's own error estimate missed it) a residual of 1e-4 (0.1
+ * tol) put the mean migration's error at 14 %, 1e-5 at 0.25 %, 1e-6 at 0.014 %. */
 double shcap_run_solve_tol(double tol);
 
 /* Run the scene from the mesh's initial state (or, with resume, from the last state

@@ -5,12 +5,11 @@
 # (D up to 0.2): the equation is nearly singular as lambda -> 0 (the volume mode,
 # 2 lambda/(1 + lambda)) and as lambda -> infinity (the rigid motions, 2/(1 + lambda)),
 # and the Wielandt deflation keeps GMRES's iterations bounded at both ends.
-# /run@iterations_max stays at most 10 and /run@iterations per /run@solves at most 7.5:
-# measured 8-9 and 6.0 to 6.8 at every lambda (GMRES to 0.001 --tol, --tol 1e-5; 6 and
-# 4.4 to 4.9 when it solved to 0.1 --tol); with the deflation taken out of the operator
-# and of the solution (lib/bie.c, a scratch copy), measured at 0.1 --tol, where fewer
-# iterations are needed: 10 and 7.5 at lambda 0.01, 7 and 6.3 at 0.1, 9 and 6.6 at 10,
-# 11 and 8.9 at 100, 13 and 11 at 1000. TAP on stdout.
+# /run@iterations_max stays at most 8 and /run@iterations per /run@solves at most 6:
+# measured 6 and 4.4 to 4.9 at every lambda (GMRES to 0.1 --tol, --tol 1e-5); with the
+# deflation taken out of the operator and of the solution (lib/bie.c, a scratch copy)
+# 10 and 7.5 at lambda 0.01, 7 and 6.3 at 0.1, 9 and 6.6 at 10, 11 and 8.9 at 100, 13
+# and 11 at 1000. TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -30,8 +29,8 @@ for l in 0.01 0.1 10 100 1000; do
 		most=$(attr "l$l.h5" /run/iterations_max)
 		awk -v s="$s" -v i="$i" -v m="$most" 'BEGIN {
 			printf "%d solves, %d GMRES iterations, %.2f a solve, at most %d\n", s, i, i / s, m
-			exit !(s > 0 && m >= 1 && m <= 10 && i / s <= 7.5) }' >log
-		report $? "lambda $l, t = 0.5: GMRES at most 10 iterations a solve, 7.5 on average"
+			exit !(s > 0 && m >= 1 && m <= 8 && i / s <= 6) }' >log
+		report $? "lambda $l, t = 0.5: GMRES at most 8 iterations a solve, 6 on average"
 		echo "# lambda $l: $(cat log)"
 	else
 		report 1 "lambda $l: shcap-step runs the paper's scene to t = 0.5"

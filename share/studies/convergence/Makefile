@@ -103,6 +103,7 @@ $(OUT)/row/%.tsv: $(OUT)/mom/%.h5 $(OUT)/ref/$$(call refof,$$*)/lag.tsv $(OUT)/r
 	@$(LAG) -q --skip-periods $(SKIP) --no-header $< > $@.lag
 	@sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 > $@.x
 	@$(H5ATTRS) $(OUT)/run/$*.h5 /run > $@.run
+	@if [ "$(ESTIMATE)" = 1 ]; then $(H5ATTRS) $(OUT)/run/$*.h5 /estimate | sed 's/^/estimate_/' >> $@.run; fi
 	@if [ "$(ESTIMATE)" = 1 ]; then \
 	  sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 /estimate/space/x > $@.xs && \
 	  sh $(STUDIES)/lastx.sh $(OUT)/run/$*.h5 /estimate/time/x > $@.xt && \
@@ -118,7 +119,7 @@ $(RESULTS)/failed.tsv: FORCE
 
 $(RESULTS)/convergence.tsv: $(wildcard $(ROWS))
 	@mkdir -p $(@D)
-	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\test_d_hat_peak\test_phase_lag\test_u_lat_mean\test_shape\test_max\treference\terr_dN_mean\test_dN_mean\n'; \
+	@{ printf 'case\tp\ttol\tmethod\twall_seconds\tsteps\trejected\trhs_evals\td_hat_peak\tphase_lag\tu_lat_mean\terr_d_hat_peak\terr_phase_lag\terr_u_lat_mean\terr_shape\terr_max\test_d_hat_peak\test_phase_lag\test_u_lat_mean\test_shape\test_max\treference\terr_dN_mean\test_dN_mean\testimate_seconds\n'; \
 	  cat $(wildcard $(CENTRAL:%=$(OUT)/row/%.tsv)) /dev/null | sort -t "$$(printf '\t')" -k4,4 -k2,2n -k3,3gr; } > $@.tmp
 	@mv $@.tmp $@
 	@echo "wrote $@"

@@ -10,7 +10,8 @@
 # Estimates: the shcap-lag line's *_err columns over the reference's value; for the
 # shape F |x - x_pc| + |x(moved) - x| in the same distance (estimate.h).  The mean
 # normal stress difference's error and estimate come last (columns 23, 24), after the
-# reference's name, so the older columns keep their numbers.
+# reference's name, so the older columns keep their numbers; then the estimate's
+# companion's wall time (column 25), which column 5, the run's own, leaves out.
 BEGIN { FS = OFS = "\t"; OFMT = CONVFMT = "%.6g" }
 FILENAME != cur { cur = FILENAME; for (i = 1; i < ARGC; i++) if (ARGV[i] == FILENAME) f = i }
 f == 1 { rd = $4; rl = $5; ru = $6; rn = $7 }
@@ -39,11 +40,14 @@ END {
     ed = rel(d, rd); el = rel(l, rl); eu = rel(u, ru)
     m = ed; if (el > m) m = el; if (eu > m) m = eu; if (es > m) m = es
     split(name, w, "_"); tol = w[5]; sub(/^tol/, "", tol); meth = w[6]; sub(/^m/, "", meth)
+    # the run's own time: /run@wall_seconds holds the estimate's companion too
+    ec = ("estimate_seconds" in run) ? run["estimate_seconds"] : 0
+    run["wall_seconds"] -= ec
     if (has_est && ns > 0 && nt > 0) {
         qd = div(ed_e, rd); ql = div(el_e, rl); qu = div(eu_e, ru); qn = div(en_e, rn)
         qs = F * dist(x, nx, xs, ns) + dist(xt, nt, x, nx)
         qm = qd; if (ql > qm) qm = ql; if (qu > qm) qm = qu; if (qs > qm) qm = qs
     } else qd = ql = qu = qs = qm = qn = "nan"
     print name, p, tol, meth, run["wall_seconds"], run["steps"], run["rejected"], run["rhs_evals"], \
-        d, l, u, ed, el, eu, es, m, qd, ql, qu, qs, qm, ref, rel(dn, rn), qn
+        d, l, u, ed, el, eu, es, m, qd, ql, qu, qs, qm, ref, rel(dn, rn), qn, ec
 }
