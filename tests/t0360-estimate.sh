@@ -72,6 +72,13 @@ if ! h5diff -q est.h5 up.h5 /estimate/space_factor /estimate/space_factor >/dev/
 	ok "its 11 space factors rewritten for degree 6"
 else nok "its 11 space factors rewritten for degree 6"; fi
 
+# imex2 above --tol 1e-5: the estimate's known weak spot, said on stderr
+shcap-step -q --ca 0.15 --t-end 0.2 --dt-out 0.1 --method imex2 --tol 1e-4 --estimate -o w.h5 m8.h5 2>w.err &&
+	grep -q "warning: --estimate with imex2 above --tol 1e-5 understated" w.err &&
+	shcap-step -q --ca 0.15 --t-end 0.2 --dt-out 0.1 --method imex2 --tol 1e-6 --estimate -o w6.h5 m8.h5 2>w6.err &&
+	! [ -s w6.err ]
+report $? "imex2 at --tol 1e-4 with --estimate warns; at 1e-6 it does not"
+
 # degree below 6: refused before any work
 check "shcap-mesh -p 5" shcap-mesh -q -p 5 -o m5.h5
 if exits_with 2 "needs a mesh of degree p >= 6" shcap-step $SCENE --estimate -o low.h5 m5.h5 &&
