@@ -51,7 +51,7 @@ $(BIN)/%: $(BUILD)/cmd/%.o $(TOOL_OBJ) $(BUILD)/libshcap.a
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(TOOL_OBJ) $(BUILD)/libshcap.a $(LDLIBS)
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/tap.h tests/unit/surface.h tests/unit/scratch.h $(BUILD)/libshcap.a
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/tap.h tests/unit/surface.h tests/unit/scratch.h tests/unit/meshes.h $(BUILD)/libshcap.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Itests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(BUILD)/libshcap.a $(LDLIBS)
 

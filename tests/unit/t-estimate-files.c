@@ -26,6 +26,7 @@
 #include "status.h"
 #include "scratch.h"
 #include "tap.h"
+#include "meshes.h"
 
 /* ---- a run with an estimate, built by hand ---- */
 
@@ -55,17 +56,6 @@ static double factor_at(size_t k)
 	return 0.2 + 0.1 * k;
 }
 
-static shcap_mesh *ellipsoid_mesh(int p)
-{
-	struct shcap_mesh_spec spec;
-	shcap_mesh *m = NULL;
-
-	shcap_mesh_spec_default(&spec);
-	spec.p = p;
-	spec.shape = SHCAP_MESH_ELLIPSOID;
-	spec.axes[0] = 1.2, spec.axes[1] = 1.0, spec.axes[2] = 0.9;
-	return shcap_mesh_build(&spec, &m) ? NULL : m;
-}
 
 static struct shcap_run_params steady_scene(const shcap_mesh *m)
 {

@@ -25,6 +25,7 @@
 #include "status.h"
 #include "scratch.h"
 #include "tap.h"
+#include "meshes.h"
 
 /* A shape x = c + R diag(a) ŷ (R a rotation), velocity u = U0 + Ω × x + E x. */
 struct shape { double a[3], R[3][3], c[3]; };
@@ -482,17 +483,6 @@ static int write_run(const char *meshfile, const char *out, int strain)
 
 /* ---- a whole file through the library (shcap_moments_source_read, _measure, _write) ---- */
 
-static shcap_mesh *ellipsoid_mesh(int p)
-{
-	struct shcap_mesh_spec spec;
-	shcap_mesh *m = NULL;
-
-	shcap_mesh_spec_default(&spec);
-	spec.p = p;
-	spec.shape = SHCAP_MESH_ELLIPSOID;
-	spec.axes[0] = 1.2, spec.axes[1] = 1.0, spec.axes[2] = 0.9;
-	return shcap_mesh_build(&spec, &m) ? NULL : m;
-}
 
 /* The moments of state i of f, read and evaluated one by one with one set of handles:
  * what shcap_moments_measure() must reproduce. */
