@@ -203,8 +203,7 @@ static int estimate_alloc(struct leg *L)
 	if (!(L->g = calloc(2 * nc, sizeof *L->g)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the error estimate");
 	L->xg = L->g + nc;
-	shcap_stepper_set_error_sum(L->stp, L->g);
-	return 0;
+	return shcap_stepper_set_error_sum(L->stp, L->g);
 }
 
 /* A resumed run with an estimate: the run's states and the estimate's series cut to
