@@ -120,12 +120,15 @@ struct leg {
 	double t_stored;     /* time of the last one */
 	double *g, *xg;      /* with an estimate, the run's leg: the step errors' sum, x + g */
 	int pc;              /* and the companion's degree */
+	shcap_capsule *cap_g; /* the velocity of x + g (its own: a contrast's GMRES history) */
+	double *ug, drift[3], t_drift; /* u(x + g), its translation change at t_drift */
 };
 
 static void leg_free(struct leg *L)
 {
 	shcap_stepper_free(L->stp);
 	shcap_capsule_free(L->cap);
+	shcap_capsule_free(L->cap_g);
 	free(L->x);
 	free(L->g);
 }
@@ -159,14 +162,36 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
 static const char *const EST = "/estimate", *const EST_TIME = "/estimate/time",
                   *const EST_SPACE = "/estimate/space", *const EST_F = "/estimate/space_factor";
 
+/* The drift the shape's error drives in the migration, which the step errors carried
+ * by the linearised membrane operator miss: the translation velocity (degree-0
+ * coefficients) of x + g against x's. With first 0, g's translation first gains the
+ * last output's drift times the time since (the rule of the left end, so that a resumed
+ * run, which has x + g as stored, goes on identically); then the drift at x + g is
+ * measured for the next interval. */
+static int estimate_drift(struct leg *L, int first)
+{
+	size_t nc = L->mesh->ncoef;
+	int st;
+
+	for (int c = 0; c < 3 && !first; c++)
+		L->g[c * nc] += L->drift[c] * (L->t - L->t_drift);
+	for (size_t i = 0; i < 3 * nc; i++)
+		L->xg[i] = L->x[i] + L->g[i];
+	if ((st = shcap_capsule_velocity(L->cap_g, L->t, L->xg, L->ug)))
+		return st;
+	for (int c = 0; c < 3; c++)
+		L->drift[c] = L->ug[c * nc] - L->u[c * nc];
+	L->t_drift = L->t;
+	return 0;
+}
+
 static int estimate_append(struct leg *L)
 {
-	size_t nc = 3 * L->mesh->ncoef;
 	double F = shcap_estimate_space_factor(L->mesh->p, L->pc, L->u);
 	int st;
 
-	for (size_t i = 0; i < nc; i++)
-		L->xg[i] = L->x[i] + L->g[i];
+	if ((st = estimate_drift(L, L->t == 0)))
+		return st;
 	if ((st = shcap_h5_series_append(L->f, EST_F, &F, 1)))
 		return st;
 	return shcap_state_append_in(L->f, EST_TIME, L->mesh->ncoef, L->t, L->xg, NULL, 0);
@@ -191,18 +216,26 @@ static int estimate_create(struct leg *L, const struct shcap_run_params *par)
 	return 0;
 }
 
-/* The run's leg with an estimate: g and x + g; the companion's degree. */
-static int estimate_alloc(struct leg *L)
+/* The run's leg with an estimate: g, x + g and the capsule of its velocity; the
+ * companion's degree. */
+static int estimate_alloc(struct leg *L, const struct shcap_run_params *par)
 {
+	int st;
 	size_t nc = 3 * L->mesh->ncoef;
 
 	if ((L->pc = shcap_estimate_degree(L->mesh->p)) < 0)
 		return shcap_error(SHCAP_EINVAL, "--estimate needs a degree p >= %d (the companion "
 		                   "is at degree max(4, p/2)), the mesh has p = %d",
 		                   SHCAP_ESTIMATE_PMIN, L->mesh->p);
-	if (!(L->g = calloc(2 * nc, sizeof *L->g)))
+	if (!(L->g = calloc(3 * nc, sizeof *L->g)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the error estimate");
-	L->xg = L->g + nc;
+	L->xg = L->g + nc, L->ug = L->xg + nc;
+	if (!(L->cap_g = shcap_capsule_alloc(L->mesh->p, L->mesh->q, L->mesh->ref,
+	                                     shcap_capsule_scene(L->cap))))
+		return SHCAP_ENOMEM;
+	if ((st = shcap_capsule_set_quad_tol(L->cap_g, par->quad_tol)) ||
+	    (st = shcap_capsule_set_solve_tol(L->cap_g, shcap_run_solve_tol(par->tol))))
+		return st;
 	return shcap_stepper_set_error_sum(L->stp, L->g);
 }
 
@@ -248,12 +281,13 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 	if (L->g && (st = estimate_resume(L, &L->n)))
 		return st;
 	if ((st = shcap_scene_write_resumed(f, par)) ||
-	    (st = shcap_state_read(f, mesh->ncoef, L->n - 1, &L->t, L->x, NULL, &L->h)))
+	    (st = shcap_state_read(f, mesh->ncoef, L->n - 1, &L->t, L->x, L->u, &L->h)))
 		return st;
-	if (L->g)
-		for (size_t i = 0; i < 3 * mesh->ncoef; i++)
-			L->g[i] = L->xg[i] - L->x[i];
-	return 0;
+	if (!L->g)
+		return 0;
+	for (size_t i = 0; i < 3 * mesh->ncoef; i++)
+		L->g[i] = L->xg[i] - L->x[i];
+	return estimate_drift(L, 1); /* the drift's last value, for the next trapezoid */
 }
 
 /* The companion's start: its group's first state, or its last one when resumed. */
@@ -431,7 +465,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 #endif
 	if (!(st = leg_alloc(&L, f, "/state", mesh, par, &par->limits))) {
 		shcap_stepper_set_progress(L.stp, progress, ctx);
-		if (!par->estimate || !(st = estimate_alloc(&L)))
+		if (!par->estimate || !(st = estimate_alloc(&L, par)))
 			if (!(st = start(&L, par, resume)))
 				st = march(&L, par, stop);
 	}
