@@ -281,10 +281,6 @@ static shcap_h5 *open_files(struct options *o, int argc, char **argv, shcap_mesh
 	if ((st = shcap_mesh_read(in ? in : out, mesh)))
 		tool_die(st, in ? shcap_h5_name(in) : o->out, NULL);
 	o->par.height = (*mesh)->height;
-	if (o->par.estimate && o->par.method == SHCAP_METHOD_IMEX2 && o->par.tol > 1e-5)
-		fprintf(stderr, "%s: warning: --estimate with imex2 above --tol 1e-5 understated "
-		        "the mean migration's time error up to 5x (share/studies/convergence)\n",
-		        tool_name);
 	if (o->par.estimate && shcap_estimate_degree((*mesh)->p) < 0)
 		tool_refuse(in ? shcap_h5_name(in) : o->out, "--estimate needs a mesh of degree p "
 		            ">= %d (its companion is at max(4, p/2)); this one has p = %d",

@@ -287,7 +287,7 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 		return 0;
 	for (size_t i = 0; i < 3 * mesh->ncoef; i++)
 		L->g[i] = L->xg[i] - L->x[i];
-	return estimate_drift(L, 1); /* the drift's last value, for the next trapezoid */
+	return estimate_drift(L, 1); /* the drift at the last output, for the next interval */
 }
 
 /* The companion's start: its group's first state, or its last one when resumed. */

@@ -9,7 +9,8 @@
 # no output); a companion stopped by the volume bound moves two degrees up; an
 # interrupted run resumes its estimate: /state and the companion bit for
 # bit, the moved states to round-off (they are stored as x + G and G is recovered by a
-# subtraction); a partial run is resumed with --estimate exactly when it has one
+# subtraction); imex2's migration time error at tol 1e-3, which the migration drift
+# brings into the estimate, is within 2x below and 30x above it; a partial run is resumed with --estimate exactly when it has one
 # (exit 2 otherwise, the partial's states untouched). TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -72,12 +73,23 @@ if ! h5diff -q est.h5 up.h5 /estimate/space_factor /estimate/space_factor >/dev/
 	ok "its 11 space factors rewritten for degree 6"
 else nok "its 11 space factors rewritten for degree 6"; fi
 
-# imex2 above --tol 1e-5: the estimate's known weak spot, said on stderr
-shcap-step -q --ca 0.15 --t-end 0.2 --dt-out 0.1 --method imex2 --tol 1e-4 --estimate -o w.h5 m8.h5 2>w.err &&
-	grep -q "warning: --estimate with imex2 above --tol 1e-5 understated" w.err &&
-	shcap-step -q --ca 0.15 --t-end 0.2 --dt-out 0.1 --method imex2 --tol 1e-6 --estimate -o w6.h5 m8.h5 2>w6.err &&
-	! [ -s w6.err ]
-report $? "imex2 at --tol 1e-4 with --estimate warns; at 1e-6 it does not"
+# the migration the shape's time error drives (the drift at x + G): imex2 at tol 1e-3 over
+# two periods, its translation's time error (the y coefficient of degree 0, from t = 0
+# to the last output) against the same run at imex4, tol 1e-6 (whose own error there
+# is 7.7e-6, 0.4 % of the difference). Measured: true/estimate 0.61, estimate 1.6x the
+# true; without the drift the estimate was 1/8 of the true error. Bound: the issue's 2x
+# either way below, 30x above.
+TWO="-q --threads 1 --ca 0.15 --omega 1.6666666666666667 --t-end 7.54 --dt-out 0.1"
+check "imex2 --tol 1e-3 --estimate, two periods" shcap-step $TWO --method imex2 --tol 1e-3 --estimate -o i2.h5 m8.h5
+check "imex4 --tol 1e-6, two periods" shcap-step $TWO --method imex4 --tol 1e-6 -o i4.h5 m8.h5
+y0() { h5dump -A 0 -y -w 0 -m '%.17g' -d "$2" -s "$3,1,0" -c 1,1,1 "$1" | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]'; }
+last=$(($(states i2.h5) - 1))
+echo "$(y0 i2.h5 /state/x 0) $(y0 i2.h5 /state/x $last) $(y0 i2.h5 /estimate/time/x 0)" \
+     "$(y0 i2.h5 /estimate/time/x $last) $(y0 i4.h5 /state/x 0) $(y0 i4.h5 /state/x $last)" |
+	awk '{ tr = ($2 - $1) - ($6 - $5); es = ($4 - $3) - ($2 - $1); tr = tr < 0 ? -tr : tr
+	       es = es < 0 ? -es : es; printf "true %.3g, estimate %.3g", tr, es
+	       exit !(NF == 6 && tr > 0 && tr <= 2 * es && es <= 30 * tr) }' > log
+report $? "imex2's migration time error within the estimate's bounds: $(cat log)"
 
 # degree below 6: refused before any work
 check "shcap-mesh -p 5" shcap-mesh -q -p 5 -o m5.h5
