@@ -21,7 +21,8 @@ static const char help[] =
 	"also gets the estimated absolute error NAME_err of each quantity.\n"
 	"\n"
 	"      --tsv                print a table with a header line on standard output;\n"
-	"                           no shcap file is written unless -o is given\n"
+	"                           no shcap file is written unless -o is given; with an\n"
+	"                           estimate, NAME_err columns follow the others\n"
 	"      --keep-state         carry /state along (dropped by default)\n"
 	"  -o, --output=FILE        write FILE (default -, standard output)\n"
 	"  -q, --quiet              do not print the summary line\n"
@@ -108,37 +109,67 @@ static void measure_estimate(shcap_h5 *f, struct shcap_moments_estimate *est,
 	}
 }
 
-/* One column per component; the stresslet by its six independent components. */
-static void print_tsv(const struct shcap_moments_source *src, const struct shcap_moments *res)
-{
-	static const char *xyz[] = { "x", "y", "z" };
-	static const int sym[6][2] = { { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, 1 }, { 1, 2 }, { 2, 2 } };
-	const char *sep = "";
-	size_t j, i;
-	int c;
+static const char *const xyz[] = { "x", "y", "z" };
+static const int sym[6][2] = { { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, 1 }, { 1, 2 }, { 2, 2 } };
 
-	for (j = 0; j < shcap_moments_nquantities; j++, sep = "\t") {
-		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
-		if (q->ncomp == 1)
-			printf("%s%s", sep, q->name);
-		for (c = 0; c < 3 && q->ncomp == 3; c++)
-			printf("%s%s_%s", c ? "\t" : sep, q->name, xyz[c]);
-		for (c = 0; c < 6 && q->ncomp == 9; c++)
-			printf("%s%s_%s%s", c ? "\t" : sep, q->name, xyz[sym[c][0]], xyz[sym[c][1]]);
+/* The columns of q, NAME or NAME_x... (the stresslet NAME_xx, xy, xz, yy, yz, zz), each
+ * with suffix. */
+static void print_names(const struct shcap_moments_quantity *q, const char *suffix,
+                        const char **sep)
+{
+	for (int c = 0; c < (q->ncomp == 9 ? 6 : q->ncomp); c++, *sep = "\t") {
+		printf("%s%s", *sep, q->name);
+		if (q->ncomp == 3)
+			printf("_%s", xyz[c]);
+		else if (q->ncomp == 9)
+			printf("_%s%s", xyz[sym[c][0]], xyz[sym[c][1]]);
+		printf("%s", suffix);
 	}
+}
+
+/* The values v[ncomp] of q in those columns, nan for all when !ok. */
+static void print_values(const struct shcap_moments_quantity *q, const double *v, int ok,
+                         const char **sep)
+{
+	for (int c = 0; c < (q->ncomp == 9 ? 6 : q->ncomp); c++, *sep = "\t") {
+		double val = q->ncomp == 9 ? v[3 * sym[c][0] + sym[c][1]] : v[c];
+		if (ok)
+			printf("%s%.12g", *sep, val);
+		else
+			printf("%snan", *sep);
+	}
+}
+
+/* One column per component, then with a complete estimate the errors NAME_err of every
+ * quantity but t and gamma after all of them (so that the columns without an estimate
+ * keep their places). A quantity that cannot be computed is nan, its error too. */
+static void print_tsv(const struct shcap_moments_source *src,
+                      const struct shcap_moments_estimate *est, const struct shcap_moments *res)
+{
+	const struct shcap_moments *rs = res + src->nt, *rt = res + 2 * src->nt;
+	const char *sep = "";
+	size_t i, j;
+
+	for (j = 0; j < shcap_moments_nquantities; j++)
+		print_names(&shcap_moments_quantities[j], "", &sep);
+	for (j = 0; j < shcap_moments_nquantities && est->complete; j++)
+		if (shcap_moments_has_error(&shcap_moments_quantities[j]))
+			print_names(&shcap_moments_quantities[j], "_err", &sep);
 	putchar('\n');
 	for (i = 0; i < src->nt; i++) {
-		for (j = 0, sep = ""; j < shcap_moments_nquantities; j++, sep = "\t") {
+		sep = "";
+		for (j = 0; j < shcap_moments_nquantities; j++) {
 			const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
-			const double *v = (const double *)((const char *)&res[i] + q->offset);
-			int ok = shcap_moments_available(src, q);
-			for (c = 0; c < (q->ncomp == 9 ? 6 : q->ncomp); c++) {
-				double val = q->ncomp == 9 ? v[3 * sym[c][0] + sym[c][1]] : v[c];
-				if (ok)
-					printf("%s%.12g", c ? "\t" : sep, val);
-				else
-					printf("%snan", c ? "\t" : sep);
-			}
+			print_values(q, (const double *)((const char *)&res[i] + q->offset),
+			             shcap_moments_available(src, q), &sep);
+		}
+		for (j = 0; j < shcap_moments_nquantities && est->complete; j++) {
+			const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
+			double err[9];
+			if (!shcap_moments_has_error(q))
+				continue;
+			shcap_moments_error(q, est->factor[i], &res[i], &rs[i], &rt[i], err);
+			print_values(q, err, shcap_moments_available(src, q), &sep);
 		}
 		putchar('\n');
 	}
@@ -171,7 +202,7 @@ int main(int argc, char **argv)
 	if (out)
 		write_output(out, f, &src, &est, res, keep, argc, argv);
 	if (tsv)
-		print_tsv(&src, res);
+		print_tsv(&src, &est, res);
 	tool_note("%s: %zu state%s, t = %g to %g%s%s%s", shcap_h5_name(f), src.nt,
 	          src.nt == 1 ? "" : "s", res[0].t, res[src.nt - 1].t,
 	          src.has_u ? "" : "; no velocity",

@@ -994,6 +994,24 @@ void shcap_moments_estimate_free(struct shcap_moments_estimate *est)
 	est->complete = 0;
 }
 
+int shcap_moments_has_error(const struct shcap_moments_quantity *q)
+{
+	return strcmp(q->name, "t") && strcmp(q->name, "gamma");
+}
+
+void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
+                         const struct shcap_moments *r, const struct shcap_moments *rs,
+                         const struct shcap_moments *rt, double *err)
+{
+	for (int c = 0; c < q->ncomp; c++) {
+		size_t at = q->offset + c * sizeof(double);
+		double v = *(const double *)((const char *)r + at);
+		double vs = *(const double *)((const char *)rs + at);
+		double vt = *(const double *)((const char *)rt + at);
+		err[c] = shcap_estimate_error(v, vs, vt, factor);
+	}
+}
+
 /* /moments/NAME_err of each quantity of /moments but t and gamma into out, buf 9 nt. */
 static int write_errors(const struct shcap_moments_source *src, const double *factor,
                         const struct shcap_moments *res, const struct shcap_moments *rs,
@@ -1004,17 +1022,10 @@ static int write_errors(const struct shcap_moments_source *src, const double *fa
 	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
 		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
 		char def[160];
-		if (!shcap_moments_available(src, q) || !strcmp(q->name, "t") ||
-		    !strcmp(q->name, "gamma"))
+		if (!shcap_moments_available(src, q) || !shcap_moments_has_error(q))
 			continue;
 		for (size_t i = 0; i < src->nt; i++)
-			for (int c = 0; c < q->ncomp; c++) {
-				size_t at = q->offset + c * sizeof(double);
-				double v = *(const double *)((const char *)&res[i] + at);
-				double vs = *(const double *)((const char *)&rs[i] + at);
-				double vt = *(const double *)((const char *)&rt[i] + at);
-				buf[i * q->ncomp + c] = shcap_estimate_error(v, vs, vt, factor[i]);
-			}
+			shcap_moments_error(q, factor[i], &res[i], &rs[i], &rt[i], buf + i * q->ncomp);
 		/* the time companion has no velocity of its own (shcap_moments_source) */
 		snprintf(def, sizeof def, "estimated absolute error of %s: F |Q - Q_pc| + "
 		         "|Q(x+G) - Q|%s", q->name, q->needs == SHCAP_MOMENTS_NEEDS_U ?

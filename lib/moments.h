@@ -193,6 +193,15 @@ int shcap_moments_estimate_read(shcap_h5 *f, const struct shcap_moments_source *
 /* Free what _estimate_read allocated (NULL-safe, idempotent). */
 void shcap_moments_estimate_free(struct shcap_moments_estimate *est);
 
+/* Whether quantity q has an estimated error (every quantity but t and gamma). */
+int shcap_moments_has_error(const struct shcap_moments_quantity *q);
+/* q's estimated absolute error at one state, component by component into err[ncomp]:
+ * shcap_estimate_error(Q, Q_space, Q_time, factor) with Q from r, Q_space from rs and
+ * Q_time from rt, the run's and its companions' moments of that state. */
+void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
+                         const struct shcap_moments *r, const struct shcap_moments *rs,
+                         const struct shcap_moments *rt, double *err);
+
 /* Into out, after shcap_moments_write(): group /moments/estimate with attributes
  * space_degree and method, the companions' quantities (res_space, res_time, measured
  * by shcap_moments_measure) as /moments/estimate/space/NAME and time/NAME, the space

@@ -1,7 +1,8 @@
 #!/bin/sh
 # t0420-estimate: the error estimate through shcap-moments and shcap-lag (issue 14). A run
 # built by hand with a complete /estimate (t-estimate-files --write-run) gets
-# /moments/NAME_err and /moments/estimate, its --tsv table unchanged; an incomplete one is
+# /moments/NAME_err and /moments/estimate, its --tsv table NAME_err columns after the
+# others; an incomplete one is
 # said on stderr and not written; shcap-lag adds its err columns only with an estimate,
 # with the known shifts of synthetic companions, nan for a companion that cannot be
 # analysed; shcap-step --estimate | shcap-moments | shcap-lag end to end. TAP on stdout.
@@ -31,9 +32,25 @@ if [ -x "$helper" ] && "$helper" --write-run run.h5 2>log &&
 	report $? "centroid_err in a with its definition; /moments/estimate@space_degree 4"
 	h5ls mom.h5/estimate/time/x >/dev/null 2>&1 && ! h5ls mom.h5/state >/dev/null 2>&1
 	report $? "/estimate carried along like /run, /state dropped"
+	# --tsv: the columns of a run without an estimate in their places, then NAME_err
 	shcap-moments -q --tsv run.h5 >est.tsv && shcap-moments -q --tsv inc.h5 >inc.tsv 2>note &&
-		cmp -s est.tsv inc.tsv && ! grep -q _err est.tsv
-	report $? "--tsv: the same table with an estimate as without, no err columns"
+		! grep -q _err inc.tsv && nf=$(awk -F '\t' 'NR == 1 { print NF }' inc.tsv) &&
+		cut -f 1-"$nf" est.tsv | cmp -s - inc.tsv &&
+		head -n 1 est.tsv | cut -f $((nf + 1))- | tr '\t' '\n' > errnames &&
+		head -n 1 inc.tsv | tr '\t' '\n' | grep -v '^t$' | grep -v '^gamma$' | sed 's/$/_err/' |
+		cmp -s - errnames
+	report $? "--tsv: without an estimate no err columns; with one the same columns, then NAME_err of each but t, gamma"
+	# the table's errors are the file's (%.12g against %.17g)
+	h5dump -A 0 -y -w 0 -m '%.17g' -d /moments/centroid_err mom.h5 | sed -n '/DATA {/,/}/p' |
+		tr ',' '\n' | grep '[0-9]' | awk 'NR % 3 == 2' > cy.txt
+	h5dump -A 0 -y -w 0 -m '%.17g' -d /moments/d_hat_err mom.h5 | sed -n '/DATA {/,/}/p' |
+		tr ',' '\n' | grep '[0-9]' > dh.txt
+	awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+		{ print $c["centroid_y_err"], $c["d_hat_err"] }' est.tsv | paste - cy.txt dh.txt |
+		awk '{ n++; for (k = 1; k <= 2; k++) { a = $k; b = $(k + 2); d = a - b
+		       if (d < 0) d = -d; if (!(d <= 1e-11 * (b < 0 ? -b : b) + 1e-300)) bad++ } }
+		     END { exit !(n == 4 && !bad) }'
+	report $? "--tsv: centroid_y_err and d_hat_err at the 4 states are /moments/NAME_err"
 
 	shcap-moments -q -o incm.h5 inc.h5 2>note
 	report $? "an incomplete estimate: exit 0"
