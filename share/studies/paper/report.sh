@@ -114,7 +114,7 @@ errbars() {
 	\`cases.tsv\`): in space, the difference from a companion run at half the degree
 	(here $(( (p + 1) / 2 > 4 ? (p + 1) / 2 : 4 ))) scaled by how far the run's spectrum falls between the two degrees; in
 	time, the change of the result when the states are moved by the run's accumulated step
-	error estimates; the two added.  \`share/studies/convergence\` checks it against the
+	error estimates and by the migration those drive; the two added.  \`share/studies/convergence\` checks it against the
 	true error (a reference at p = 20, tol 1e-8), on the paper's central scene and
 	others: it does not understate by more than 2x there.${val}  It covers the
 	discretisation only: not the choice of the window (the periods skipped), which moves
