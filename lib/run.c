@@ -134,6 +134,19 @@ static void leg_free(struct leg *L)
 }
 
 /* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
+/* A capsule on mesh m for the scene, with the run's quadrature and solve tolerances. */
+static int capsule_open(shcap_capsule **cap, const shcap_mesh *m,
+                        const struct shcap_scene *scene, const struct shcap_run_params *par)
+{
+	int st;
+
+	if (!(*cap = shcap_capsule_alloc(m->p, m->q, m->ref, scene)))
+		return SHCAP_EINVAL;
+	if ((st = shcap_capsule_set_quad_tol(*cap, par->quad_tol)))
+		return st;
+	return shcap_capsule_set_solve_tol(*cap, shcap_run_solve_tol(par->tol));
+}
+
 static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_mesh *m,
                      const struct shcap_run_params *par,
                      const struct shcap_stepper_limits *limits)
@@ -146,10 +159,7 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
 	if (!(L->x = malloc(6 * nc * sizeof *L->x)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the state");
 	L->u = L->x + 3 * nc;
-	if (!(L->cap = shcap_capsule_alloc(m->p, m->q, m->ref, &par->scene)))
-		return SHCAP_EINVAL;
-	if ((st = shcap_capsule_set_quad_tol(L->cap, par->quad_tol)) ||
-	    (st = shcap_capsule_set_solve_tol(L->cap, shcap_run_solve_tol(par->tol))))
+	if ((st = capsule_open(&L->cap, m, &par->scene, par)))
 		return st;
 	if (!(L->stp = shcap_stepper_alloc(L->cap, par->method, par->tol, limits)))
 		return SHCAP_EINVAL;
@@ -230,11 +240,7 @@ static int estimate_alloc(struct leg *L, const struct shcap_run_params *par)
 	if (!(L->g = calloc(3 * nc, sizeof *L->g)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the error estimate");
 	L->xg = L->g + nc, L->ug = L->xg + nc;
-	if (!(L->cap_g = shcap_capsule_alloc(L->mesh->p, L->mesh->q, L->mesh->ref,
-	                                     shcap_capsule_scene(L->cap))))
-		return SHCAP_ENOMEM;
-	if ((st = shcap_capsule_set_quad_tol(L->cap_g, par->quad_tol)) ||
-	    (st = shcap_capsule_set_solve_tol(L->cap_g, shcap_run_solve_tol(par->tol))))
+	if ((st = capsule_open(&L->cap_g, L->mesh, &par->scene, par)))
 		return st;
 	return shcap_stepper_set_error_sum(L->stp, L->g);
 }
