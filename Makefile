@@ -66,7 +66,7 @@ $(CRAFT): tests/fuzz/craft.c $(BUILD)/libshcap.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ tests/fuzz/craft.c $(BUILD)/libshcap.a $(LDLIBS)
 
-$(BUILD)/bench/%: tests/bench/%.c tests/unit/surface.h $(BUILD)/libshcap.a
+$(BUILD)/bench/%: tests/bench/%.c tests/bench/bench.h tests/unit/surface.h $(BUILD)/libshcap.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Itests/unit $(CFLAGS) $(LDFLAGS) -o $@ $< $(BUILD)/libshcap.a $(LDLIBS)
 

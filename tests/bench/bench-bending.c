@@ -13,18 +13,11 @@
 #include "membrane.h"
 #include "sht.h"
 #include "status.h"
+#include "bench.h"
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* Reference unit sphere and current shape, 3 x (p+1)^2 coefficients each. */
 static void shapes(int p, double *ref, double *cur)
@@ -69,7 +62,7 @@ static double time_one(int kind, int p, int q, const double *ref, const double *
 
 	if ((kind == BENDING && !b) || (kind == MEMBRANE && !m) || (kind >= RHS && !c) || !f || !u)
 		st = 1;
-	for (t0 = now(); !st && ((t = now() - t0) < 0.3 || calls < 5); calls++)
+	for (t0 = bench_now(); !st && ((t = bench_now() - t0) < 0.3 || calls < 5); calls++)
 		st = kind == BENDING    ? shcap_bending_load(b, cur, f, f + 3 * np)
 		   : kind == MEMBRANE   ? shcap_membrane_load(m, cur, f, f + 3 * np)
 		                        : shcap_capsule_elastic_velocity(c, cur, u);

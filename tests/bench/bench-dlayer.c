@@ -13,14 +13,7 @@
 #include "sht.h"
 #include "status.h"
 #include "stokes.h"
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 static void shape(double th, double ph, double X[3])
 {
@@ -42,16 +35,16 @@ enum { SL, PREP, APPLY };
 static double best(shcap_stokes *st, int what, const double *xc, const double *f,
                    const double *uc, double *out)
 {
-	double b = INFINITY, t0 = now();
+	double b = INFINITY, t0 = bench_now();
 
-	for (int n = 0; n < 3 || now() - t0 < 0.3; n++) {
-		double t = now();
+	for (int n = 0; n < 3 || bench_now() - t0 < 0.3; n++) {
+		double t = bench_now();
 		int r = what == SL ? shcap_stokes_velocity(st, xc, f, out) :
 		        what == PREP ? shcap_stokes_double_layer_prepare(st, xc, f) :
 		        shcap_stokes_double_layer_apply(st, uc, out);
 		if (r)
 			die();
-		t = now() - t;
+		t = bench_now() - t;
 		b = t < b ? t : b;
 	}
 	return b;

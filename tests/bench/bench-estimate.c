@@ -20,13 +20,7 @@
 #include "mesh.h"
 #include "run.h"
 #include "scene.h"
-
-static double cpu_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 /* One run of mesh m into a scratch file: its report and the process's CPU time (less
  * disturbed than wall time by other jobs on the machine); a status. */
@@ -46,7 +40,7 @@ static int run_once(const shcap_mesh *m, int estimate, struct shcap_run_report *
 	par.dt_out = par.t_end / 40;
 	par.estimate = estimate;
 	snprintf(path, sizeof path, "/tmp/bench-estimate-%ld.h5", (long)getpid());
-	*cpu = cpu_seconds();
+	*cpu = bench_clock(CLOCK_PROCESS_CPUTIME_ID);
 	if ((st = shcap_h5_create(path, &f)))
 		return st;
 	if ((st = shcap_mesh_write(m, f)) ||
@@ -56,7 +50,7 @@ static int run_once(const shcap_mesh *m, int estimate, struct shcap_run_report *
 	}
 	st = shcap_h5_commit(f);
 	unlink(path);
-	*cpu = cpu_seconds() - *cpu;
+	*cpu = bench_clock(CLOCK_PROCESS_CPUTIME_ID) - *cpu;
 	return st;
 }
 

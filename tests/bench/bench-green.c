@@ -12,20 +12,13 @@
 #include <time.h>
 
 #include "green.h"
+#include "bench.h"
 
 enum { N = 2048, REPS = 9 };
 
 typedef void kernel_fn(const double x[3], const double y[3], double K[9]);
 
 static double pts[N][3], nrm[N][3], frc[N][3], vel[N][3];
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static void stokeslet_xy(const double x[3], const double y[3], double K[9])
 {
@@ -103,9 +96,9 @@ static double checksum(void)
 		int skip_self = (self);                                                 \
 		double best = INFINITY, sum = 0;                                        \
 		for (int rep = 0; rep < REPS; rep++) {                                  \
-			double t0 = now();                                              \
+			double t0 = bench_now();                                              \
 			LOOP(CALL);                                                     \
-			best = fmin(best, now() - t0);                                  \
+			best = fmin(best, bench_now() - t0);                                  \
 			sum = checksum();                                               \
 		}                                                                       \
 		double evals = (double)N * (skip_self ? N - 1 : N);                     \

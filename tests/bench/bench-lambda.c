@@ -17,35 +17,26 @@
 #include "run.h"
 #include "sht.h"
 #include "stepper.h"
-
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 /* Wall time of one period (NaN when the run stops), printing the row. */
 static double run(int p, double lambda, double base)
 {
 	struct shcap_scene sc = { .ca = 0.15, .omega = 5.0 / 3, .wall = 1, .lambda = lambda };
 	size_t nc = shcap_sht_ncoef(p);
-	double *x = calloc(3 * nc, sizeof *x), s = sqrt(4 * M_PI / 3), T = 2 * M_PI / sc.omega;
-	double t = 0, h = 0, t0 = now(), wall;
+	double *x = calloc(3 * nc, sizeof *x), T = 2 * M_PI / sc.omega;
+	double t = 0, h = 0, t0 = bench_now(), wall;
 	long solves, iters;
 	int most, r = 0;
 
-	x[shcap_sht_index(1, 1)] = s;
-	x[nc + shcap_sht_index(1, -1)] = s;
-	x[nc] = 2 * sqrt(4 * M_PI);
-	x[2 * nc + shcap_sht_index(1, 0)] = s;
+	bench_sphere(x, p, 2);
 	shcap_capsule *cap = shcap_capsule_alloc(p, 2 * p, x, &sc);
 	shcap_stepper *st = cap ? shcap_stepper_alloc(cap, SHCAP_METHOD_IMEX4, 1e-5, NULL) : NULL;
 	if (!st || shcap_capsule_set_solve_tol(cap, shcap_run_solve_tol(1e-5)))
 		r = 1;
 	for (int k = 1; k <= 40 && !r; k++) /* outputs every T/40 as shcap-step does */
 		r = shcap_stepper_advance(st, &t, k * T / 40, x, &h, NULL);
-	wall = now() - t0;
+	wall = bench_now() - t0;
 	const struct shcap_stepper_stats *S = st ? shcap_stepper_stats(st) : NULL;
 	shcap_capsule_solve_iterations(cap, &solves, &iters, &most);
 	printf("%4d %7g %6ld %7ld %8.2f %6d %9.2f %7.2f%s\n", p, lambda, S ? S->steps : 0,

@@ -9,14 +9,7 @@
 #include "membrane.h"
 #include "sht.h"
 #include "status.h"
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 /* Reference unit sphere and current shape, 3 x (p+1)^2 coefficients each. */
 static void shapes(int p, double *ref, double *cur)
@@ -66,14 +59,14 @@ int main(void)
 			f = malloc(4 * np * sizeof *f);
 			dS = f + 3 * np;
 			shcap_membrane_load(m, cur, f, dS); /* warm-up */
-			t0 = now();
+			t0 = bench_now();
 			do {
 				if (shcap_membrane_load(m, cur, f, dS)) {
 					fprintf(stderr, "bench-membrane: %s\n", shcap_errmsg());
 					return 1;
 				}
 				calls++;
-			} while ((t = now() - t0) < 0.5 || calls < 5);
+			} while ((t = bench_now() - t0) < 0.5 || calls < 5);
 			ms[l] = 1e3 * t / calls;
 			free(f);
 			shcap_membrane_free(m);

@@ -26,6 +26,7 @@
 #include "sht.h"
 #include "status.h"
 #include "stokes.h"
+#include "bench.h"
 #include "surface.h" /* tests/unit: the test surfaces, and tap.h with them */
 
 #ifndef M_PI
@@ -44,14 +45,6 @@ struct run {
 	void *h;            /* shcap_stokes or shcap_pou */
 	double *xc, *fdS;
 };
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static void shape(double th, double ph, const void *par, double X[3])
 {
@@ -99,15 +92,15 @@ static int call(const struct run *r, double *u)
 /* Best wall time of calls totalling at least BUDGET seconds (and at least 2). */
 static double best_time(const struct run *r, double *u)
 {
-	double best = INFINITY, t0 = now();
+	double best = INFINITY, t0 = bench_now();
 
-	for (int n = 0; n < 2 || now() - t0 < BUDGET; n++) {
-		double t = now();
+	for (int n = 0; n < 2 || bench_now() - t0 < BUDGET; n++) {
+		double t = bench_now();
 		if (call(r, u)) {
 			fprintf(stderr, "bench-pou: %s\n", shcap_errmsg());
 			exit(1);
 		}
-		t = now() - t;
+		t = bench_now() - t;
 		best = t < best ? t : best;
 	}
 	return best;

@@ -25,14 +25,7 @@
 #include "run.h"
 #include "status.h"
 #include "stepper.h"
-
-static double now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 /* The red cell of degree p (fine degree 2p) at height 2; NULL on failure. */
 static shcap_mesh *red_cell(int p)
@@ -54,7 +47,7 @@ static long run(int p, double lambda, double ca)
 	struct shcap_scene sc = { .ca = ca, .omega = 5.0 / 3, .wall = 1, .law = SHCAP_LAW_SKALAK,
 	                          .skalak_c = 1, .lambda = lambda, .kb = 0.01 };
 	shcap_mesh *m = red_cell(p);
-	double T = 2 * M_PI / sc.omega, t = 0, h = 0, t0 = now(), *x = NULL;
+	double T = 2 * M_PI / sc.omega, t = 0, h = 0, t0 = bench_now(), *x = NULL;
 	shcap_capsule *cap = m ? shcap_capsule_alloc(p, m->q, m->ref, &sc) : NULL;
 	struct shcap_stepper_limits limits = { .max_volume_drift = 1, .max_top_energy = 1e-3,
 	                                       .min_step = 1e-9 };
@@ -76,7 +69,7 @@ static long run(int p, double lambda, double ca)
 		fprintf(stderr, "bench-rbc: p %d lambda %g Ca %g: %s\n", p, lambda, ca, shcap_errmsg());
 	printf("%4d %6g %6g %6ld %5ld %7ld %8ld %8.2f %7.2f %9.2f %9.2e%s\n", p, lambda, ca,
 	       S ? S->steps : 0, S ? S->rejected : 0, S ? S->rhs_evals : 0, S ? S->op_evals : 0,
-	       S ? S->op_seconds : 0, S ? S->op_bytes / 1048576 : 0, now() - t0,
+	       S ? S->op_seconds : 0, S ? S->op_bytes / 1048576 : 0, bench_now() - t0,
 	       S ? fabs(S->volume / S->volume0 - 1) : 0, r ? " stopped" : "");
 	fflush(stdout);
 	long steps = r || !S ? -1 : S->steps;

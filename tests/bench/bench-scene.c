@@ -15,35 +15,26 @@
 #include "membrane.h"
 #include "sht.h"
 #include "stepper.h"
-
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 static void run(int p, double ca, int method, double tol, double quad_tol)
 {
 	struct shcap_scene sc = { .ca = ca, .omega = 5.0 / 3, .wall = 1, .lambda = 1 };
 	size_t nc = shcap_sht_ncoef(p);
-	double *x = calloc(3 * nc, sizeof *x), s = sqrt(4 * M_PI / 3), T = 2 * M_PI / sc.omega;
+	double *x = calloc(3 * nc, sizeof *x), T = 2 * M_PI / sc.omega;
 	double t = 0, h = 0, t0;
 	long evals[4];
 
-	x[shcap_sht_index(1, 1)] = s;
-	x[nc + shcap_sht_index(1, -1)] = s;
-	x[nc] = 2 * sqrt(4 * M_PI);
-	x[2 * nc + shcap_sht_index(1, 0)] = s;
-	t0 = now();
+	bench_sphere(x, p, 2);
+	t0 = bench_now();
 	shcap_capsule *cap = shcap_capsule_alloc(p, 2 * p, x, &sc);
 	shcap_capsule_set_quad_tol(cap, quad_tol);
 	shcap_stepper *st = shcap_stepper_alloc(cap, method, tol, NULL);
-	double setup = now() - t0;
+	double setup = bench_now() - t0;
 	int r = 0;
 	for (int k = 1; k <= 40 && !r; k++) /* outputs every T/40 as shcap-step does */
 		r = shcap_stepper_advance(st, &t, k * T / 40, x, &h, NULL);
-	double wall = now() - t0;
+	double wall = bench_now() - t0;
 	const struct shcap_stepper_stats *S = shcap_stepper_stats(st);
 	int deg[4], nlev = shcap_capsule_quad_levels(cap, deg, evals);
 	char used[96] = "";

@@ -6,13 +6,7 @@
 #include <time.h>
 
 #include "sht.h"
-
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "bench.h"
 
 int main(void)
 {
@@ -30,12 +24,12 @@ int main(void)
 		for (size_t k = 0; k < nc; k++)
 			c[k] = 1.0 / (1 + k);
 		for (int b = 0; b < 5; b++) {
-			double t0 = now();
+			double t0 = bench_now();
 			for (int r = 0; r < reps; r++) {
 				shcap_sht_synthesise(s, c, g);
 				shcap_sht_analyse(s, g, c);
 			}
-			best = fmin(best, (now() - t0) / reps);
+			best = fmin(best, (bench_now() - t0) / reps);
 		}
 		sec[i] = best;
 		if (i)

@@ -14,16 +14,7 @@
 #include "sht.h"
 #include "status.h"
 #include "stokes.h"
-
-static double clk(clockid_t id)
-{
-	struct timespec ts;
-
-	clock_gettime(id, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static double now(void) { return clk(CLOCK_MONOTONIC); }
+#include "bench.h"
 
 static void shape(double th, double ph, double X[3])
 {
@@ -38,18 +29,18 @@ static void shape(double th, double ph, double X[3])
 static double best_time(shcap_stokes *st, const double *xc, const double *fdS, double *u,
                         double budget, double *cpu)
 {
-	double best = INFINITY, t0 = now();
+	double best = INFINITY, t0 = bench_now();
 	int n = 0;
 
 	*cpu = INFINITY;
-	while (n < 3 || now() - t0 < budget) {
-		double t = now(), c = clk(CLOCK_PROCESS_CPUTIME_ID);
+	while (n < 3 || bench_now() - t0 < budget) {
+		double t = bench_now(), c = bench_clock(CLOCK_PROCESS_CPUTIME_ID);
 		if (shcap_stokes_velocity(st, xc, fdS, u)) {
 			fprintf(stderr, "bench-stokes: %s\n", shcap_errmsg());
 			exit(1);
 		}
-		t = now() - t;
-		c = clk(CLOCK_PROCESS_CPUTIME_ID) - c;
+		t = bench_now() - t;
+		c = bench_clock(CLOCK_PROCESS_CPUTIME_ID) - c;
 		best = t < best ? t : best;
 		*cpu = c < *cpu ? c : *cpu;
 		n++;
