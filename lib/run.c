@@ -209,11 +209,12 @@ static int estimate_append(struct leg *L)
 
 static int estimate_create(struct leg *L, const struct shcap_run_params *par)
 {
-	char method[160];
+	char method[256];
 	int st;
 
 	snprintf(method, sizeof method, "companion at degree space_degree, its difference "
-	         "scaled by (tau_p/tau_pc)^%g; accumulated step error estimates",
+	         "scaled by (tau_p/tau_pc)^%g; accumulated step error estimates carried by "
+	         "the linearised operator, and the migration drift of x + G at each output",
 	         SHCAP_ESTIMATE_BETA);
 	if ((st = shcap_h5_mkgroup(L->f, EST)) ||
 	    (st = shcap_h5_set_string(L->f, EST, "method", method)) ||
