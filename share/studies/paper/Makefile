@@ -68,8 +68,8 @@ H_WALL    ?= 1.5 2 2.5 3 4 inf
 else
 # The full study: p = 12, tol 1e-5 (share/studies/convergence: relative errors 1.6e-4
 # in D_peak, 6e-4 in the phase lag, 5e-4 in the mean migration, below what a plot
-# resolves); six periods, two skipped.  116 runs: 93 min with -j2 on the 2-core
-# machine while it was shared with other work (11 600 s of solver time).
+# resolves); six periods, two skipped.  116 runs with --estimate: 63 min with -j2 on the
+# 2-core machine while it was shared with other work (7 400 s of solver time).
 P      ?= 12
 TOL    ?= 1e-5
 NPER   ?= 6
