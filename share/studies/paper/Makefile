@@ -3,8 +3,8 @@
 #
 #   make            the full study (p, tol from share/studies/convergence), into results-full/
 #   make quick      a reduced study (p = 8, 4 periods, 77 cases), into results-quick/:
-#                   measured 10 min with -j1 on the shared 2-core machine (568 s of
-#                   solver time, 69 s of it the error estimate's companions)
+#                   measured 7 min with -j2 on the 2-core machine (570 s of solver
+#                   time, the error estimate's included)
 #   make -j2 ...    two runs at a time, one thread each (THREADS=1)
 #   make slurm      a Slurm job array of the runs (SET=quick for the reduced study)
 #   make lambda     new physics beyond the paper (which has lambda = 1): the viscosity
