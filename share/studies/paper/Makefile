@@ -24,8 +24,8 @@ OM53    = 1.6667
 # Every run estimates its own discretisation error (shcap-step --estimate, validated in
 # share/studies/convergence): the report gives each number its error bar.  A run made
 # before, without it, is still up to date (the name does not say): its numbers have none
-# until it is removed and run again.  ESTIMATE=0 runs without (the companion costs about
-# 0.15 of a run).
+# until it is removed and run again.  ESTIMATE=0 runs without (the estimate costs 0.2 to
+# 0.3 of a run: its companion and the migration drift).
 ESTIMATE ?= 1
 
 ifeq ($(SET),lambda)
