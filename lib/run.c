@@ -133,7 +133,6 @@ static void leg_free(struct leg *L)
 	free(L->g);
 }
 
-/* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
 /* A capsule on mesh m for the scene, with the run's quadrature and solve tolerances. */
 static int capsule_open(shcap_capsule **cap, const shcap_mesh *m,
                         const struct shcap_scene *scene, const struct shcap_run_params *par)
@@ -147,6 +146,7 @@ static int capsule_open(shcap_capsule **cap, const shcap_mesh *m,
 	return shcap_capsule_set_solve_tol(*cap, shcap_run_solve_tol(par->tol));
 }
 
+/* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
 static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_mesh *m,
                      const struct shcap_run_params *par,
                      const struct shcap_stepper_limits *limits)
