@@ -23,6 +23,7 @@ CRAFT     = $(BUILD)/tests/craft
 BENCH_SRC = $(wildcard tests/bench/*.c)
 BENCH     = $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
 MAN1      = $(wildcard man/man1/*.1)
+MAN3      = $(wildcard man/man3/*.3)
 MAN5      = $(wildcard man/man5/*.5)
 
 .PHONY: all deps check test bench demo install uninstall clean lint-man unit \
@@ -188,13 +189,13 @@ print-flags:
 	@echo 'LDLIBS = $(LDLIBS)'
 
 lint-man:
-	mandoc -Tlint -W warning $(MAN1) $(MAN5)
+	mandoc -Tlint -W warning $(MAN1) $(MAN3) $(MAN5)
 
 # ---- installing and the release tarball ----
 # Installing copies the built tree and writes nothing into it (shcap.pc is generated
 # straight into its destination), so it can run beside a build of the same tree.
 # Headers go to INCDIR/shcap (#include <shcap/sht.h>); man pages to MANDIR/man1 and
-# man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot.
+# man3 and man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot.
 .PHONY: dist distcheck
 GNUPLOT   = $(wildcard share/gnuplot/*.gp)
 PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
@@ -204,11 +205,13 @@ PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCDIR)/shcap \
-	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(DATADIR)/gnuplot
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3 $(DESTDIR)$(MANDIR)/man5 \
+	  $(DESTDIR)$(DATADIR)/gnuplot
 	cp -f $(TOOLS) $(DESTDIR)$(BINDIR)/
 	cp -f $(BUILD)/libshcap.a $(DESTDIR)$(LIBDIR)/
 	cp -f $(PUB_HDR) $(DESTDIR)$(INCDIR)/shcap/
 	cp -f $(MAN1) $(DESTDIR)$(MANDIR)/man1/
+	cp -f $(MAN3) $(DESTDIR)$(MANDIR)/man3/
 	cp -f $(MAN5) $(DESTDIR)$(MANDIR)/man5/
 	cp -f $(GNUPLOT) $(DESTDIR)$(DATADIR)/gnuplot/
 	sed $(PC_SED) share/shcap.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/shcap.pc
@@ -217,7 +220,8 @@ uninstall:
 	rm -f $(TOOLS:$(BIN)/%=$(DESTDIR)$(BINDIR)/%) $(DESTDIR)$(LIBDIR)/libshcap.a \
 	  $(DESTDIR)$(LIBDIR)/pkgconfig/shcap.pc
 	rm -rf $(DESTDIR)$(INCDIR)/shcap
-	rm -f $(MAN1:man/%=$(DESTDIR)$(MANDIR)/%) $(MAN5:man/%=$(DESTDIR)$(MANDIR)/%)
+	rm -f $(MAN1:man/%=$(DESTDIR)$(MANDIR)/%) $(MAN3:man/%=$(DESTDIR)$(MANDIR)/%) \
+	  $(MAN5:man/%=$(DESTDIR)$(MANDIR)/%)
 	rm -f $(GNUPLOT:share/gnuplot/%=$(DESTDIR)$(DATADIR)/gnuplot/%)
 	-rmdir $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR) 2>/dev/null
 

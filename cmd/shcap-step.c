@@ -45,7 +45,7 @@ static const char help[] =
 	"                           mu gamma_max a / sigma, tension unit sigma)\n"
 	"      --skalak-c=C         Skalak area-dilation parameter (default 1)\n"
 	"      --lambda=L           viscosity ratio inside/outside, 0.01..1000 (default 1;\n"
-	"                           other values solve an integral equation: 2 to 5x slower)\n"
+	"                           other values solve an integral equation: 3 to 9x slower)\n"
 	"      --bending=KB         Helfrich bending modulus, units Gs a^2 (sigma a^2 for a\n"
 	"                           drop), 0..1000 (default 0: no bending term)\n"
 	"      --spontaneous-curvature=C0\n"

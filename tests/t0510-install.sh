@@ -1,6 +1,6 @@
 #!/bin/sh
 # make install / make uninstall: into a temporary PREFIX, the tools, man pages (man1,
-# man5), libshcap.a, the public headers under include/shcap, shcap.pc and the gnuplot
+# man3, man5), libshcap.a, the public headers under include/shcap, shcap.pc and the gnuplot
 # scripts land where they should; the installed tools run; man(1) finds the pages; a
 # small C program built with `pkg-config --cflags --libs --static shcap` (warnings are
 # errors) transforms a field and back to 1e-13 and writes an shcap file; shcap.pc
@@ -44,7 +44,7 @@ for f in "$top"/lib/*.h; do
 	[ -f "$P/include/shcap/${f##*/}" ] || missing="$missing include/shcap/${f##*/}"
 done
 [ -e "$P/include/shcap/h5io-internal.h" ] && missing="$missing (h5io-internal.h installed)"
-for f in "$top"/man/man1/*.1 "$top"/man/man5/*.5; do
+for f in "$top"/man/man1/*.1 "$top"/man/man3/*.3 "$top"/man/man5/*.5; do
 	s=${f%/*}
 	[ -f "$P/share/man/${s##*/}/${f##*/}" ] || missing="$missing share/man/${s##*/}/${f##*/}"
 done
@@ -55,8 +55,8 @@ for f in lib/libshcap.a lib/pkgconfig/shcap.pc; do
 	[ -f "$P/$f" ] || missing="$missing $f"
 done
 if [ -z "$missing" ]; then
-	ok "tools, headers, man1 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed"
-else nok "tools, headers, man1 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed" \
+	ok "tools, headers, man1, man3 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed"
+else nok "tools, headers, man1, man3 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed" \
 	"missing:$missing"; fi
 if cmp -s "$top/lib/sht.h" "$P/include/shcap/sht.h" &&
    cmp -s "$top/man/man5/shcap.5" "$P/share/man/man5/shcap.5"; then

@@ -1,4 +1,5 @@
-# study.mk: what the three studies under share/studies/ share (GNU make).
+# study.mk: what the studies under share/studies/ share (GNU make); a study of your own
+# can include it from any directory (share/studies/README.md, "Writing your own study").
 #
 # A study's Makefile sets HERE (its own directory) and the list of its cases, then
 # includes this file.  A case is named by its parameters, key and value joined, the

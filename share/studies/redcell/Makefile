@@ -7,12 +7,12 @@
 #
 # Two questions, two sets of cases (names say what a run holds, as in ../study.mk):
 #
-#   wr_caCA_pP_u3_kbKB_teT   the near-wall case of the README where the bending-free
+#   wr_caCA_pP_u3_kbKB_teT   the near-wall case of doc/VALIDATION.md where the bending-free
 #       membrane wrinkles (Omega = 5/3, H = 1.2, Ca = 0.005 and 0.01), now with KB =
 #       0.01: does it converge in p?  Fine degree 3p (shcap-mesh -u 3: the bending load
-#       converges in it), quadrature on the fine degree (--quad-tol 0, as the README's
+#       converges in it), quadrature on the fine degree (--quad-tol 0, as doc/VALIDATION.md's
 #       bending-free runs), imex4, tol 1e-5, outputs every 0.1 so that t = 1 (the
-#       README's time) is one; one period (te3.8) at p = 8 and 12, t = 1 at p = 16.
+#       time of doc/VALIDATION.md) is one; one period (te3.8) at p = 8 and 12, t = 1 at p = 16.
 #   rbc_caCA_lamL_pP_nN      the Evans-Fung red cell (stress-free biconcave reference,
 #       lying flat on the wall) with KB = 0.01, Skalak C = 1, in the paper's shear
 #       (Omega = 5/3, H = 2), against sph_caCA_lamL_pP_nN, the sphere with the same

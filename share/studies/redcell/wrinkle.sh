@@ -1,8 +1,8 @@
 #!/bin/sh
 # wrinkle.sh OUT CASE...: the table of the near-wall wrinkling runs with bending, one
 # line per finished case (OUT/tsv/CASE.tsv from shcap-moments --tsv, OUT/run/CASE.h5):
-# the volume drift |V/V0 - 1| at t = 1 (the README's time) and at the end, D_hat at
-# t = 0.5 and 1 and its largest, the spectrum at t = 0.8 (the README's time of largest
+# the volume drift |V/V0 - 1| at t = 1 (the time of doc/VALIDATION.md's table) and at the end, D_hat at
+# t = 0.5 and 1 and its largest, the spectrum at t = 0.8 (doc/VALIDATION.md's time of largest
 # deformation: the energy of degrees 8 and 12, and of the top degree p), the /run
 # record, and the largest difference of D_hat(t) over the run from the run of the
 # highest degree at the same Ca (outputs every 0.1, so the times coincide).

@@ -93,7 +93,7 @@ lambda:
 # An explicit method with bending must resolve the bending stiffness, KB p^3/Ca: its
 # cases get TIMEOUT_BEND_EXPLICIT = 60 s, so that where it is hopeless the record says
 # so (a timeout is the finding) without burning 300 s a case.  What it found:
-# results-bending/summary.md and the README's stability section.
+# results-bending/summary.md and the stability section of doc/VALIDATION.md.
 BEND_VARS = KB_S="0 1e-3 1e-2" SH_S="sphere rbc" CA_S="0.005 0.15 1.2" OM_S=1.6667 H_S="1.2 2 inf" \
   TIMEOUT_BEND_EXPLICIT=60 EXCLUDE="$(BEND_EXCLUDE)" RESULTS=results-bending
 # Not rkf45 at Ca = 0.005 on the bending-free sphere at H = 1.2: results/ has it (10 856
@@ -147,7 +147,7 @@ $(RESULTS)/summary.md: $(RESULTS)/stability.tsv $(HERE)/summary.awk
 	@mv $@.tmp $@
 	@echo "wrote $@"
 
-# The part of summary.md for the top-level README: the counts, the table by bending
+# The part of summary.md for doc/VALIDATION.md: the counts, the table by bending
 # and shape when there is one, and where each method is usable.
 $(RESULTS)/README-snippet.md: $(RESULTS)/summary.md
 	@{ echo '## Stability on stiff and extreme scenes'; echo; \
