@@ -20,7 +20,8 @@
 
 #include <hdf5.h>
 
-#include "h5io-internal.h"
+#include "h5copy-internal.h"
+#include "h5err-internal.h"
 #include "status.h"
 
 #define COPY_SLAB ((size_t)8 << 20)
