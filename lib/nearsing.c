@@ -27,13 +27,18 @@ struct shcap_nearsing {
 	shcap_sht *sht;                      /* degree-p grid: the nearest-node search */
 	double *grid;                        /* [3 npoints] the bound surface on it */
 	const double *x, *g, *mu, *v;        /* bound coefficients */
+	double *cphi;                        /* [nphi (L+1)]: cos mφ'_l, then sin mφ'_l */
 	long nodes;
 };
 
-/* Per-thread scratch: the Legendre table and the fields at one point. */
+/* Per-thread scratch: the Legendre table and cos/sin mΦ of one point, the rotation
+ * blocks of one target, the rotated fields and their values on one ring. */
 struct point_eval {
 	double *leg;   /* gsl_sf_legendre_array_n(L) */
 	double *cs;    /* [2 (L+1)]: cos mΦ, sin mΦ */
+	double *blk;   /* rotation blocks of degrees 0..L: block_offset(L + 1) */
+	double *rot;   /* the bound fields rotated: 3 ncoef(p) + 9 ncoef(qd) */
+	double *ring;  /* their values on a ring: 12 nphi */
 };
 
 shcap_nearsing *shcap_nearsing_alloc(int p, int qd, int nphi, int ngl)
@@ -58,11 +63,18 @@ shcap_nearsing *shcap_nearsing_alloc(int p, int qd, int nphi, int ngl)
 	ns->sht = shcap_sht_alloc(p);
 	if (ns->sht)
 		ns->grid = malloc(3 * shcap_sht_npoints(ns->sht) * sizeof *ns->grid);
-	if (!ns->sht || !ns->grid) {
+	ns->cphi = malloc(2 * (size_t)ns->nphi * (ns->L + 1) * sizeof *ns->cphi);
+	if (!ns->sht || !ns->grid || !ns->cphi) {
 		shcap_nearsing_free(ns);
 		shcap_error(SHCAP_ENOMEM, "near-singular rule: out of memory");
 		return NULL;
 	}
+	for (int l = 0; l < ns->nphi; l++)
+		for (int m = 0; m <= ns->L; m++) {
+			const double ph = 2 * M_PI * l / ns->nphi;
+			ns->cphi[(size_t)l * (ns->L + 1) + m] = cos(m * ph);
+			ns->cphi[(size_t)(ns->nphi + l) * (ns->L + 1) + m] = sin(m * ph);
+		}
 	return ns;
 }
 
@@ -72,6 +84,7 @@ void shcap_nearsing_free(shcap_nearsing *ns)
 		return;
 	shcap_sht_free(ns->sht);
 	free(ns->grid);
+	free(ns->cphi);
 	free(ns);
 }
 
@@ -226,14 +239,24 @@ static int nearest_with(shcap_nearsing *ns, struct point_eval *pe, const double 
 	return st;
 }
 
+/* Σ_{k<l} (2k+1)²: where the rotation block of degree l starts. */
+static size_t block_offset(int l) { return (size_t)l * (4 * (size_t)l * l - 1) / 3; }
+
 static int scratch_alloc(const shcap_nearsing *ns, struct point_eval *pe)
 {
 	pe->leg = malloc(gsl_sf_legendre_array_n(ns->L) * sizeof *pe->leg);
 	pe->cs = malloc(2 * (ns->L + 1) * sizeof *pe->cs);
-	return pe->leg && pe->cs ? 0 : SHCAP_ENOMEM;
+	pe->blk = malloc(block_offset(ns->L + 1) * sizeof *pe->blk);
+	pe->rot = malloc((3 * shcap_sht_ncoef(ns->p) + 9 * shcap_sht_ncoef(ns->qd)) *
+	                 sizeof *pe->rot);
+	pe->ring = malloc(12 * (size_t)ns->nphi * sizeof *pe->ring);
+	return pe->leg && pe->cs && pe->blk && pe->rot && pe->ring ? 0 : SHCAP_ENOMEM;
 }
 
-static void scratch_free(struct point_eval *pe) { free(pe->leg), free(pe->cs); }
+static void scratch_free(struct point_eval *pe)
+{
+	free(pe->leg), free(pe->cs), free(pe->blk), free(pe->rot), free(pe->ring);
+}
 
 int shcap_nearsing_nearest(shcap_nearsing *ns, const double x0[3], double *dist, double s[3])
 {
@@ -267,14 +290,134 @@ static int panels(double t0, double *b)
 	return n + k;
 }
 
-/* The kernel terms at the surface point X (parameter direction s) for the target x0,
- * times the weight w, added to u. */
-static void add_node(const shcap_nearsing *ns, struct point_eval *pe, const double x0[3],
-                     const double X[3], int wall, double w, double u[3])
+/* ---- Rotating the fields: the real harmonics' rotation matrices ----
+ * For s = R s' (R's columns: the rotated frame's axes in the parameter sphere's), a field
+ * f = Σ c_nm Y_nm(s) is, as a function of s', Σ c'_nm Y_nm(s') with c'_n = B_n^T c_n, B_n
+ * the block of degree n of the real harmonics' rotation matrix of R, built from the
+ * degree-1 block (the harmonics of degree 1 are y, z, x up to one factor in sht.h's
+ * basis) by the recurrence of Ivanic & Ruedenberg (1996, J. Phys. Chem. 100, 6342;
+ * erratum 1998, 102, 9099). */
+#define BLK(l, m, n) blk[block_offset(l) + (size_t)((m) + (l)) * (2 * (l) + 1) + ((n) + (l))]
+
+static double rot_p(const double *blk, int i, int l, int a, int b)
 {
+	const double r1 = BLK(1, i, 1), rm1 = BLK(1, i, -1), r0 = BLK(1, i, 0);
+
+	if (b == l)
+		return r1 * BLK(l - 1, a, l - 1) - rm1 * BLK(l - 1, a, -l + 1);
+	if (b == -l)
+		return r1 * BLK(l - 1, a, -l + 1) + rm1 * BLK(l - 1, a, l - 1);
+	return r0 * BLK(l - 1, a, b);
+}
+
+static double rot_entry(const double *blk, int l, int m, int n)
+{
+	const int d = m == 0, am = abs(m);
+	const double den = abs(n) < l ? (double)(l + n) * (l - n) : 2.0 * l * (2 * l - 1);
+	const double u = sqrt((l + m) * (l - m) / den);
+	const double v = 0.5 * sqrt((1 + d) * (l + am - 1.0) * (l + am) / den) * (1 - 2 * d);
+	const double w = -0.5 * sqrt((l - am - 1.0) * (l - am) / den) * (1 - d);
+	double val = 0;
+
+	if (u != 0)
+		val += u * rot_p(blk, 0, l, m, n);
+	if (v != 0) {
+		double V;
+		if (m == 0)
+			V = rot_p(blk, 1, l, 1, n) + rot_p(blk, -1, l, -1, n);
+		else if (m > 0)
+			V = rot_p(blk, 1, l, m - 1, n) * sqrt(1.0 + (m == 1)) -
+			    rot_p(blk, -1, l, -m + 1, n) * (m != 1);
+		else
+			V = rot_p(blk, 1, l, m + 1, n) * (m != -1) +
+			    rot_p(blk, -1, l, -m - 1, n) * sqrt(1.0 + (m == -1));
+		val += v * V;
+	}
+	if (w != 0) {
+		const double W = m > 0 ? rot_p(blk, 1, l, m + 1, n) + rot_p(blk, -1, l, -m - 1, n)
+		                       : rot_p(blk, 1, l, m - 1, n) - rot_p(blk, -1, l, -m + 1, n);
+		val += w * W;
+	}
+	return val;
+}
+
+/* The blocks of degrees 0..L of the rotation whose matrix has columns e1, e2, e3. */
+static void rotation_blocks(int L, const double e1[3], const double e2[3], const double e3[3],
+                            double *blk)
+{
+	const int sigma[3] = { 1, 2, 0 };   /* m = -1, 0, 1 -> y, z, x */
+	const double *col[3] = { e1, e2, e3 };
+
+	blk[0] = 1;
+	for (int a = -1; a <= 1; a++)
+		for (int b = -1; b <= 1; b++)
+			BLK(1, a, b) = col[sigma[b + 1]][sigma[a + 1]];
+	for (int l = 2; l <= L; l++)
+		for (int m = -l; m <= l; m++)
+			for (int n = -l; n <= l; n++)
+				BLK(l, m, n) = rot_entry(blk, l, m, n);
+}
+
+/* c' = the three degree-k fields c rotated (B_n^T c_n, degree by degree). */
+static void rotate_fields(const double *blk, int k, const double *c, double *cr)
+{
+	const size_t nc = shcap_sht_ncoef(k);
+
+	for (int d = 0; d < 3; d++)
+		for (int n = 0; n <= k; n++) {
+			const double *in = c + d * nc + (size_t)n * n;
+			double *out = cr + d * nc + (size_t)n * n;
+			for (int mp = -n; mp <= n; mp++) {
+				double sum = 0;
+				for (int m = -n; m <= n; m++)
+					sum += BLK(n, m, mp) * in[m + n];
+				out[mp + n] = sum;
+			}
+		}
+}
+
+/* The three rotated degree-k fields cr on the ring at the prepared latitude (pe->leg),
+ * at the nphi equispaced φ': out[3 nphi]. */
+static void ring_fields(const shcap_nearsing *ns, const struct point_eval *pe, int k,
+                        const double *cr, double *out)
+{
+	const size_t nc = shcap_sht_ncoef(k), stride = ns->L + 1;
+	double a[DEGREE_MAX + 1], b[DEGREE_MAX + 1];
+
+	for (int d = 0; d < 3; d++) {
+		const double *c = cr + d * nc;
+		for (int m = 0; m <= k; m++) {
+			double sa = 0, sb = 0;
+			for (int n = m; n <= k; n++) {
+				const double P = pe->leg[gsl_sf_legendre_array_index(n, m)];
+				sa += P * c[n * n + n + m];
+				sb += P * c[n * n + n - m];
+			}
+			a[m] = m ? M_SQRT2 * sa : sa;
+			b[m] = m ? M_SQRT2 * sb : 0;
+		}
+		for (int l = 0; l < ns->nphi; l++) {
+			const double *cp = ns->cphi + l * stride, *sp = ns->cphi + (ns->nphi + l) * stride;
+			double sum = 0;
+			for (int m = 0; m <= k; m++)
+				sum += a[m] * cp[m] + b[m] * sp[m];
+			out[d * ns->nphi + l] = sum;
+		}
+	}
+}
+
+/* The kernel terms of node l of the current ring for the target x0, times the weight w,
+ * added to u. */
+static void add_node(const shcap_nearsing *ns, const struct point_eval *pe, const double x0[3],
+                     int l, int wall, double w, double u[3])
+{
+	const int M = ns->nphi;
+	const double *f = pe->ring;
+	const double X[3] = { f[l], f[M + l], f[2 * M + l] };
+
 	if (ns->g) {
-		double g[3], S[9];
-		point_field(pe, ns->qd, ns->g, g);
+		const double g[3] = { f[3 * M + l], f[4 * M + l], f[5 * M + l] };
+		double S[9];
 		if (wall)
 			shcap_green_blake(x0, X, S);
 		else {
@@ -285,9 +428,9 @@ static void add_node(const shcap_nearsing *ns, struct point_eval *pe, const doub
 			u[i] += w * (S[3 * i] * g[0] + S[3 * i + 1] * g[1] + S[3 * i + 2] * g[2]);
 	}
 	if (ns->mu) {
-		double mu[3], v[3], D[9];
-		point_field(pe, ns->qd, ns->mu, mu);
-		point_field(pe, ns->qd, ns->v, v);
+		const double mu[3] = { f[6 * M + l], f[7 * M + l], f[8 * M + l] };
+		const double v[3] = { f[9 * M + l], f[10 * M + l], f[11 * M + l] };
+		double D[9];
 		if (wall)
 			shcap_green_blake_double_layer(x0, X, mu, D);
 		else {
@@ -297,6 +440,40 @@ static void add_node(const shcap_nearsing *ns, struct point_eval *pe, const doub
 		for (int j = 0; j < 3; j++)
 			u[j] += w * (D[3 * j] * v[0] + D[3 * j + 1] * v[1] + D[3 * j + 2] * v[2]);
 	}
+}
+
+/* The bound fields rotated so that the frame (e1, e2, s0) is the pole's. */
+static void rotate_bound(const shcap_nearsing *ns, struct point_eval *pe, const double e1[3],
+                         const double e2[3], const double s0[3])
+{
+	const size_t np = 3 * shcap_sht_ncoef(ns->p), nq = 3 * shcap_sht_ncoef(ns->qd);
+
+	rotation_blocks(ns->L, e1, e2, s0, pe->blk);
+	rotate_fields(pe->blk, ns->p, ns->x, pe->rot);
+	if (ns->g)
+		rotate_fields(pe->blk, ns->qd, ns->g, pe->rot + np);
+	if (ns->mu) {
+		rotate_fields(pe->blk, ns->qd, ns->mu, pe->rot + np + nq);
+		rotate_fields(pe->blk, ns->qd, ns->v, pe->rot + np + 2 * nq);
+	}
+}
+
+/* The bound fields on the ring at polar angle th of the rotated frame (pe->ring). */
+static int ring_all(const shcap_nearsing *ns, struct point_eval *pe, double th)
+{
+	const size_t np = 3 * shcap_sht_ncoef(ns->p), nq = 3 * shcap_sht_ncoef(ns->qd);
+	const int M = ns->nphi;
+
+	if (gsl_sf_legendre_array_e(GSL_SF_LEGENDRE_SPHARM, ns->L, cos(th), 1.0, pe->leg))
+		return SHCAP_ENUMERIC;
+	ring_fields(ns, pe, ns->p, pe->rot, pe->ring);
+	if (ns->g)
+		ring_fields(ns, pe, ns->qd, pe->rot + np, pe->ring + 3 * M);
+	if (ns->mu) {
+		ring_fields(ns, pe, ns->qd, pe->rot + np + nq, pe->ring + 6 * M);
+		ring_fields(ns, pe, ns->qd, pe->rot + np + 2 * nq, pe->ring + 9 * M);
+	}
+	return 0;
 }
 
 /* One target: the nearest point, the local stretch, the graded rule. */
@@ -324,19 +501,15 @@ static int one_target(shcap_nearsing *ns, struct point_eval *pe, const double x0
 	}
 	const int np = panels(d / (Lmin > 0 ? Lmin : 1), b);
 	u[0] = u[1] = u[2] = 0;
+	rotate_bound(ns, pe, e1, e2, s0);
 	for (int k = 0; k < np && !st; k++) {
 		const double half = 0.5 * (b[k + 1] - b[k]), mid = 0.5 * (b[k + 1] + b[k]);
-		for (int j = 0; j < ns->ngl; j++) {
-			const double th = mid + half * ns->gl_x[j], sth = sin(th), cth = cos(th);
-			const double w = half * ns->gl_w[j] * sth * 2 * M_PI / ns->nphi;
-			for (int l = 0; l < ns->nphi; l++) {
-				const double ph = 2 * M_PI * l / ns->nphi;
-				double s[3];
-				for (int i = 0; i < 3; i++)
-					s[i] = cth * s0[i] + sth * (cos(ph) * e1[i] + sin(ph) * e2[i]);
-				position(ns, pe, s, X, &st);
-				add_node(ns, pe, x0, X, wall, w, u);
-			}
+		for (int j = 0; j < ns->ngl && !st; j++) {
+			const double th = mid + half * ns->gl_x[j];
+			const double w = half * ns->gl_w[j] * sin(th) * 2 * M_PI / ns->nphi;
+			st = ring_all(ns, pe, th);
+			for (int l = 0; l < ns->nphi && !st; l++)
+				add_node(ns, pe, x0, l, wall, w, u);
 		}
 	}
 	*nodes = (long)np * ns->ngl * ns->nphi;

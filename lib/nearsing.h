@@ -11,13 +11,14 @@
  * into panels [0, θ0], [θ0, 2θ0], ... (θ0 = d/L, doubling up to π/4, then panels of
  * width at most π/4 to π), each with a Gauss-Legendre rule, times M equispaced φ'. The
  * rotation keeps the parameter sphere's area (dΩ = sin θ' dθ' dφ'), so a density given
- * per unit parameter area is integrated as it is. The fields at the rotated nodes are
- * synthesised from their spherical-harmonic coefficients (sht.h's basis) point by point:
- * O(L²) a node, ~5000 nodes a target; a rotation of the coefficients (O(L³) a target) is
- * the way to make it cheaper. The nearest point is found by Gauss-Newton from the nearest
- * node of the degree-p grid (it need only be within a small fraction of d: the rule is
- * graded about it). With the wall the whole kernel (Blake's) is integrated by the same
- * rule: its image part is smooth there.
+ * per unit parameter area is integrated as it is. The fields' coefficients are rotated
+ * (the real harmonics' rotation matrices, Ivanic & Ruedenberg's recurrence: O(L³) a
+ * target), so that each θ' ring is a latitude of the rotated expansion: one Legendre
+ * table a ring, O(L²) a field a ring and O(L) a node. The nearest point is found by
+ * Gauss-Newton from the nearest node of the degree-p grid (it need only be within a
+ * small fraction of d: the rule is graded about it). With the wall the whole kernel
+ * (Blake's) is integrated by the same rule: its image part is smooth there. Cost
+ * (bench-kernelsum): about 4800 nodes and 1.5-4 ms a target at p 12, qd 24.
  *
  * Normalisation as kernelsum.h (no 1/(8π)): for a target x0,
  *     u(x0) = ∫ S(x0, X)·g dΩ + ∫ D(x0, X; μ)·v dΩ,

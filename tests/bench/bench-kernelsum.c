@@ -11,6 +11,7 @@
 
 #include "bench.h"
 #include "kernelsum.h"
+#include "nearsing.h"
 #include "sht.h"
 
 static void place(int nbody, int p, double *y, double *f)
@@ -58,8 +59,44 @@ static double one_eval(int nbody, int p, int threads)
 	return best;
 }
 
+/* The near-singular rule's cost a target: a unit sphere at height 2, densities of degree
+ * qd = 2p (a smooth traction and velocity), targets 0.05 off the surface; with the single
+ * layer alone (lambda = 1) and with both layers. */
+static void near_cost(int p, int both)
+{
+	const int qd = 2 * p, m = 64;
+	const size_t np = shcap_sht_ncoef(p), nq = shcap_sht_ncoef(qd);
+	double *x = calloc(3 * np, sizeof *x), *g = calloc(3 * nq, sizeof *g);
+	double *mu = calloc(3 * nq, sizeof *mu), *x0 = malloc(3 * m * sizeof *x0);
+	double *u = malloc(3 * m * sizeof *u);
+	shcap_nearsing *ns = shcap_nearsing_alloc(p, qd, 0, 0);
+
+	bench_sphere(x, p, 2.0);
+	for (int d = 0; d < 3; d++)
+		g[d * nq + d + 1] = mu[d * nq + shcap_sht_index(1, d == 0 ? 1 : d == 1 ? -1 : 0)] = 1;
+	for (int t = 0; t < m; t++) {
+		const double th = M_PI * (t + 0.5) / m, ph = 2.4 * t;
+		x0[3 * t] = 1.05 * sin(th) * cos(ph);
+		x0[3 * t + 1] = 2 + 1.05 * sin(th) * sin(ph);
+		x0[3 * t + 2] = 1.05 * cos(th);
+	}
+	omp_set_num_threads(1);
+	double t0 = bench_now();
+	int st = !ns || shcap_nearsing_bind(ns, x, g, both ? mu : NULL, both ? g : NULL) ||
+	         shcap_nearsing_velocity(ns, m, x0, 1, u);
+	double dt = (bench_now() - t0) / m;
+	printf("nearsing p %2d qd %2d %-13s: %s%.3g ms a target (%ld nodes), 1 thread\n", p, qd,
+	       both ? "both layers" : "single layer", st ? "FAILED " : "", 1e3 * dt,
+	       ns ? shcap_nearsing_nodes(ns) : 0L);
+	shcap_nearsing_free(ns);
+	free(x), free(g), free(mu), free(x0), free(u);
+}
+
 int main(void)
 {
+	for (int p = 8; p <= 12; p += 4)
+		for (int both = 0; both < 2; both++)
+			near_cost(p, both);
 	const int ns[] = { 1, 2, 4, 8, 16, 32 }, nn = sizeof ns / sizeof *ns;
 	const int ps[] = { 8, 12 };
 
