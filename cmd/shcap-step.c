@@ -16,7 +16,7 @@
 #include "membrane.h"
 #include "mesh.h"
 #include "run.h"
-#include "scene.h"
+#include "params.h"
 #include "status.h"
 #include "stepper.h"
 #include "tool.h"
@@ -164,14 +164,14 @@ static void finish_options(struct options *o)
 	if (!(p->dt_out > 0))
 		p->dt_out = T > 0 ? T / 40 : 0.1;
 	/* derived from a tiny --omega, the end and the outputs escape their options' ranges */
-	if (!(p->t_end <= SHCAP_SCENE_T_END_MAX))
+	if (!(p->t_end <= SHCAP_PARAMS_T_END_MAX))
 		tool_usage("%g periods at --omega %g end at t = %g, beyond %g (the largest "
 		           "--t-end)", o->periods > 0 ? o->periods : 5, p->scene.omega, p->t_end,
-		           SHCAP_SCENE_T_END_MAX);
-	if (!(p->t_end / p->dt_out <= SHCAP_SCENE_OUTPUTS_MAX))
+		           SHCAP_PARAMS_T_END_MAX);
+	if (!(p->t_end / p->dt_out <= SHCAP_PARAMS_OUTPUTS_MAX))
 		tool_usage("--dt-out %g up to t = %g would store %.3g states, more than %g "
 		           "(give a larger --dt-out)", p->dt_out, p->t_end, p->t_end / p->dt_out,
-		           SHCAP_SCENE_OUTPUTS_MAX);
+		           SHCAP_PARAMS_OUTPUTS_MAX);
 	if (o->resume && (!o->out || !strcmp(o->out, "-")))
 		tool_usage("--resume needs -o FILE (it continues FILE.partial)");
 	if (!o->out)
@@ -182,7 +182,7 @@ static void finish_options(struct options *o)
  * a file to. */
 static void scene_number(const char *name, double *out)
 {
-	const struct shcap_scene_attr *a = shcap_scene_attr(name);
+	const struct shcap_params_attr *a = shcap_params_attr(name);
 
 	tool_parse_double(a->option, optarg, a->min, a->max, out);
 }
@@ -285,7 +285,7 @@ static shcap_h5 *open_files(struct options *o, int argc, char **argv, shcap_mesh
 		tool_refuse(in ? shcap_h5_name(in) : o->out, "--estimate needs a mesh of degree p "
 		            ">= %d (its companion is at max(4, p/2)); this one has p = %d",
 		            SHCAP_ESTIMATE_PMIN, (*mesh)->p);
-	if ((st = shcap_scene_check(&o->par)))
+	if ((st = shcap_params_check(&o->par)))
 		tool_die(SHCAP_EFORMAT, in ? shcap_h5_name(in) : o->out, NULL);
 	/* refuse a mismatched resume before the history records it: options that contradict
 	 * the run are a usage error */
@@ -309,7 +309,7 @@ int main(int argc, char **argv)
 	int st;
 
 	tool_init(argv[0], usage);
-	shcap_scene_defaults(&o.par);
+	shcap_params_defaults(&o.par);
 	parse(argc, argv, &o);
 #ifdef _OPENMP
 	if (o.threads > 0)

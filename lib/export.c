@@ -344,7 +344,7 @@ int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 		st = shcap_error(SHCAP_EFORMAT, "no /state/t and /state/x: not a run of shcap-step");
 		goto fail;
 	}
-	if ((st = shcap_scene_read(run, &in->par)) ||
+	if ((st = shcap_params_read(run, &in->par)) ||
 	    (st = shcap_state_count(run, &in->nt)))
 		goto fail;
 	if (in->nt == 0) {

@@ -580,7 +580,7 @@ static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	int st;
 
 	src->has_scene = shcap_h5_has(f, "/scene");
-	if (src->has_scene && (st = shcap_scene_read(f, &src->par)))
+	if (src->has_scene && (st = shcap_params_read(f, &src->par)))
 		return st;
 	return states_scan(f, src);
 }

@@ -22,7 +22,7 @@ int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par)
 	double t_last;
 	int st;
 
-	if ((st = shcap_scene_read(f, &stored)) || (st = shcap_scene_compare(par, &stored)) ||
+	if ((st = shcap_params_read(f, &stored)) || (st = shcap_params_compare(par, &stored)) ||
 	    (st = shcap_state_last_time(f, &t_last)))
 		return st;
 	/* an estimate is part of the run: its series must go on with the states */
@@ -276,7 +276,7 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 	if (!resume) {
 		memcpy(L->x, mesh->x0, 3 * mesh->ncoef * sizeof *L->x);
 		L->t = 0, L->h = 0, L->n = 1;
-		if ((st = shcap_scene_write(f, par)) ||
+		if ((st = shcap_params_write(f, par)) ||
 		    (st = shcap_state_create(f, mesh->ncoef, &par->scene)) ||
 		    (st = shcap_capsule_velocity(L->cap, 0, L->x, L->u)) ||
 		    (st = shcap_state_append(f, mesh->ncoef, 0, L->x, L->u, 0)))
@@ -287,7 +287,7 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 		return st;
 	if (L->g && (st = estimate_resume(L, &L->n)))
 		return st;
-	if ((st = shcap_scene_write_resumed(f, par)) ||
+	if ((st = shcap_params_write_resumed(f, par)) ||
 	    (st = shcap_state_read(f, mesh->ncoef, L->n - 1, &L->t, L->x, L->u, &L->h)))
 		return st;
 	if (!L->g)

@@ -1,5 +1,5 @@
-/* A run of the solver as stored in a file (shcap(5)): the scene (/scene, scene.h), the states at
- * the output times (/state/t, /state/x, /state/u, /state/h), streamed and flushed one
+/* A run of the solver as stored in a file (shcap(5)): the scene and its settings
+ * (/scene, params.h), the states at the output times (/state/t, /state/x, /state/u, /state/h), streamed and flushed one
  * by one so that a killed run keeps what it computed, and the run's record (/run).
  * shcap_run_execute() is the whole of shcap-step apart from option parsing. */
 #ifndef SHCAP_RUN_H
@@ -10,12 +10,12 @@
 #include "capsule.h"
 #include "h5io.h"
 #include "mesh.h"
-#include "scene.h"
+#include "params.h"
 #include "state.h"
 #include "stepper.h"
 
 /* For --resume: 0 when f's /scene agrees with par in everything but t_end
- * (shcap_scene_compare), par->t_end is not before the last stored state and f has an
+ * (shcap_params_compare), par->t_end is not before the last stored state and f has an
  * /estimate exactly when par->estimate asks for one; else
  * SHCAP_EINVAL saying what differs, or another status when f cannot be read. */
 int shcap_run_check_resume(shcap_h5 *f, const struct shcap_run_params *par);

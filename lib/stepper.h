@@ -42,7 +42,13 @@ struct shcap_stepper_stats {
 	double op_seconds, op_bytes;
 };
 
-/* struct shcap_stepper_limits: scene.h (the limits are part of /scene) */
+/* When the stepper gives up (part of /scene: params.h). */
+struct shcap_stepper_limits {
+	double max_volume_drift; /* |V/V0 - 1| that stops the run (default 1e-2) */
+	double max_top_energy;   /* top-degree energy share that stops it (default 1e-3) */
+	double min_step;         /* smallest step before giving up (default 1e-9) */
+};
+
 
 typedef struct shcap_stepper shcap_stepper;
 

@@ -21,7 +21,7 @@
 #include "h5io.h"
 #include "mesh.h"
 #include "run.h"
-#include "scene.h"
+#include "params.h"
 #include "bench.h"
 
 /* One run of mesh m into a scratch file: its report and the process's CPU time (less
@@ -34,7 +34,7 @@ static int run_once(const shcap_mesh *m, double lambda, int estimate,
 	shcap_h5 *f;
 	int st;
 
-	shcap_scene_defaults(&par);
+	shcap_params_defaults(&par);
 	par.scene.ca = 0.15;
 	par.scene.omega = 5.0 / 3;
 	par.scene.lambda = lambda;

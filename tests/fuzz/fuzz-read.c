@@ -4,7 +4,7 @@
  * as a tool in a pipe receives it (read whole, checked for the HDF5 signature, opened
  * as a read-only file image), and then read the way the tools read it: /mesh through
  * shcap_mesh_read (with the moments and the membrane load of its initial shape when
- * the degree is small), /scene through shcap_scene_read, the first and last states
+ * the degree is small), /scene through shcap_params_read, the first and last states
  * through shcap_state_read, the /moments series as shcap-lag reads them and analysed
  * by shcap_lag_analyse, the root attributes (history, version), and, for a file they
  * all took, the groups the tools copy from input to output (shcap_h5_copy). Every reader must
@@ -261,7 +261,7 @@ int fuzz_read_image(const uint8_t *data, size_t size)
 	if (!shcap_h5_get_string(f, "/", "shcap_version", &s))
 		free(s);
 	shcap_h5_get_int(f, "/state", "complete", &v);
-	if ((st = shcap_scene_read(f, &par)))
+	if ((st = shcap_params_read(f, &par)))
 		refuse("scene", st, shcap_errmsg());
 	else
 		law = par.scene.law;

@@ -138,7 +138,7 @@ static int write_run(const char *path, const struct run_spec *rs)
 		goto done;
 	}
 	if ((st = shcap_h5_create(path, &f)) || (st = shcap_mesh_write(m, f)) ||
-	    (st = shcap_scene_write(f, &par)) || (st = shcap_state_create(f, nc, &par.scene)) ||
+	    (st = shcap_params_write(f, &par)) || (st = shcap_state_create(f, nc, &par.scene)) ||
 	    (st = shcap_state_create_in(f, "/estimate/space", ncs, &par.scene, 1)) ||
 	    (st = shcap_state_create_in(f, "/estimate/time", nc, &par.scene, 0)))
 		goto done;

@@ -421,7 +421,7 @@ static int write_states(const shcap_mesh *m, const struct shcap_run_params *par,
 	if (!x)
 		return shcap_error(SHCAP_ENOMEM, "no memory");
 	if ((st = shcap_h5_create(out, &f)) || (st = shcap_mesh_write(m, f)) ||
-	    (st = shcap_scene_write(f, par)) ||
+	    (st = shcap_params_write(f, par)) ||
 	    (st = shcap_h5_series_create(f, "/state/t", 0, NULL, "1/gamma_max")) ||
 	    (st = shcap_h5_series_create(f, "/state/x", 2, row, "a")) ||
 	    (with_u && (st = shcap_h5_series_create(f, "/state/u", 2, row, "a*gamma_max"))))

@@ -11,7 +11,7 @@
 #include "capsule.h"
 #include "h5io.h"
 #include "membrane.h"
-#include "scene.h"
+#include "params.h"
 #include "status.h"
 #include "stepper.h"
 #include "tap.h"
@@ -44,14 +44,14 @@ enum { NREALS = sizeof reals / sizeof reals[0] };
 
 static void paper_scene(struct shcap_run_params *p)
 {
-	shcap_scene_defaults(p);
+	shcap_params_defaults(p);
 	p->scene.ca = 0.15, p->scene.omega = 5.0 / 3, p->height = 2;
 	p->t_end = 5 * 2 * M_PI / p->scene.omega, p->dt_out = p->t_end / 200;
 }
 
 /* Both ends of the attribute's range pass; t_end and dt_out move together so that the
  * number of outputs stays one. */
-static int ends_taken(struct shcap_run_params *p, double *v, const struct shcap_scene_attr *a)
+static int ends_taken(struct shcap_run_params *p, double *v, const struct shcap_params_attr *a)
 {
 	struct shcap_run_params keep = *p;
 	int pass = 1, times = v == &p->t_end || v == &p->dt_out;
@@ -60,7 +60,7 @@ static int ends_taken(struct shcap_run_params *p, double *v, const struct shcap_
 		*v = k ? a->max : a->min;
 		if (times)
 			p->t_end = p->dt_out = *v;
-		pass &= shcap_scene_check(p) == 0;
+		pass &= shcap_params_check(p) == 0;
 	}
 	*p = keep;
 	return pass;
@@ -71,9 +71,9 @@ static void ranges(void)
 	struct shcap_run_params p;
 
 	paper_scene(&p);
-	ok(shcap_scene_check(&p) == 0, "the paper's scene with shcap-step's defaults passes");
+	ok(shcap_params_check(&p) == 0, "the paper's scene with shcap-step's defaults passes");
 	for (int i = 0; i < NREALS; i++) {
-		const struct shcap_scene_attr *a = shcap_scene_attr(reals[i]);
+		const struct shcap_params_attr *a = shcap_params_attr(reals[i]);
 		double *v = real_of(&p, reals[i]), keep = *v, bad[3];
 		int refused = 0, named = 0;
 
@@ -83,7 +83,7 @@ static void ranges(void)
 		bad[2] = NAN;
 		for (int k = 0; k < 3; k++) {
 			*v = bad[k];
-			refused += shcap_scene_check(&p) == SHCAP_EINVAL;
+			refused += shcap_params_check(&p) == SHCAP_EINVAL;
 			named += strstr(shcap_errmsg(), reals[i]) != NULL;
 		}
 		refused += ends_taken(&p, v, a);
@@ -92,18 +92,18 @@ static void ranges(void)
 		   "naming it; the ends of the range taken", reals[i], a->min, a->max);
 	}
 	p.scene.wall = 2;
-	ok(shcap_scene_check(&p) == SHCAP_EINVAL, "wall = 2 refused");
+	ok(shcap_params_check(&p) == SHCAP_EINVAL, "wall = 2 refused");
 	p.scene.wall = 1, p.scene.law = 7;
-	ok(shcap_scene_check(&p) == SHCAP_EINVAL, "an unknown law refused");
+	ok(shcap_params_check(&p) == SHCAP_EINVAL, "an unknown law refused");
 	p.scene.law = SHCAP_LAW_SKALAK, p.method = -1;
-	ok(shcap_scene_check(&p) == SHCAP_EINVAL, "an unknown method refused");
+	ok(shcap_params_check(&p) == SHCAP_EINVAL, "an unknown method refused");
 	paper_scene(&p);
-	p.dt_out = p.t_end / (SHCAP_SCENE_OUTPUTS_MAX * 1.01);
-	ok(shcap_scene_check(&p) == SHCAP_EINVAL && strstr(shcap_errmsg(), "states"),
-	   "more than %g outputs refused", SHCAP_SCENE_OUTPUTS_MAX);
-	ok(shcap_scene_attr("ca") && !strcmp(shcap_scene_attr("ca")->option, "--ca") &&
-	   shcap_scene_attr("quad_tol")->absent == 0 && isnan(shcap_scene_attr("ca")->absent) &&
-	   !shcap_scene_attr("nonsense"), "attribute table: options, optional quad_tol");
+	p.dt_out = p.t_end / (SHCAP_PARAMS_OUTPUTS_MAX * 1.01);
+	ok(shcap_params_check(&p) == SHCAP_EINVAL && strstr(shcap_errmsg(), "states"),
+	   "more than %g outputs refused", SHCAP_PARAMS_OUTPUTS_MAX);
+	ok(shcap_params_attr("ca") && !strcmp(shcap_params_attr("ca")->option, "--ca") &&
+	   shcap_params_attr("quad_tol")->absent == 0 && isnan(shcap_params_attr("ca")->absent) &&
+	   !shcap_params_attr("nonsense"), "attribute table: options, optional quad_tol");
 }
 
 static void round_trip(const char *path)
@@ -116,14 +116,14 @@ static void round_trip(const char *path)
 	p.scene.wall = 0, p.scene.law = SHCAP_LAW_SKALAK, p.scene.skalak_c = 0.3;
 	p.method = SHCAP_METHOD_RK8PD, p.quad_tol = 0;
 	st = shcap_h5_create(path, &f);
-	if (!st && !(st = shcap_scene_write(f, &p)))
+	if (!st && !(st = shcap_params_write(f, &p)))
 		st = shcap_h5_commit(f);
 	if (!ok(st == 0, "write /scene (%s)", st ? shcap_errmsg() : "ok"))
 		return;
 	if (!ok(shcap_h5_open(path, &f) == 0, "reopen"))
 		return;
-	st = shcap_scene_read(f, &q);
-	ok(st == 0 && shcap_scene_compare(&p, &q) == 0 && q.t_end == p.t_end &&
+	st = shcap_params_read(f, &q);
+	ok(st == 0 && shcap_params_compare(&p, &q) == 0 && q.t_end == p.t_end &&
 	   q.scene.law == SHCAP_LAW_SKALAK && q.method == SHCAP_METHOD_RK8PD && q.scene.wall == 0,
 	   "/scene reads back equal in every attribute (%s)", st ? shcap_errmsg() : "ok");
 	shcap_h5_close(f);
@@ -146,19 +146,19 @@ static void compare(void)
 		b = a;
 		*real_of(&b, reals[i]) *= 1.5;
 		if (may_differ(reals[i]))
-			found += shcap_scene_compare(&a, &b) == 0;
+			found += shcap_params_compare(&a, &b) == 0;
 		else
-			found += shcap_scene_compare(&a, &b) == SHCAP_EINVAL &&
+			found += shcap_params_compare(&a, &b) == SHCAP_EINVAL &&
 			         strstr(shcap_errmsg(), reals[i]) != NULL;
 	}
 	ok(found == NREALS, "--resume: every number but t_end and the limits must agree, and "
 	   "is named");
 	b = a, b.scene.wall = 0;
-	found = shcap_scene_compare(&a, &b) == SHCAP_EINVAL;
+	found = shcap_params_compare(&a, &b) == SHCAP_EINVAL;
 	b = a, b.scene.law = SHCAP_LAW_SKALAK;
-	found += shcap_scene_compare(&a, &b) == SHCAP_EINVAL;
+	found += shcap_params_compare(&a, &b) == SHCAP_EINVAL;
 	b = a, b.method = SHCAP_METHOD_RKF45;
-	found += shcap_scene_compare(&a, &b) == SHCAP_EINVAL &&
+	found += shcap_params_compare(&a, &b) == SHCAP_EINVAL &&
 	         strstr(shcap_errmsg(), "method rkf45 (given imex4)") != NULL;
 	ok(found == 3, "--resume: wall, law and method must agree");
 }
