@@ -95,3 +95,13 @@ int shcap_kernelsum_velocity(const struct shcap_kernelsum_sources *src, size_t m
 	}
 	return 0;
 }
+
+int shcap_kernelsum_degree(double gap, double R, double tol, int dmin)
+{
+	const double x = (-0.9 - log10(tol)) / 0.6;   /* the wanted d gap/R */
+	const double d = ceil(x * R / gap);
+
+	if (!(d < 1e6))
+		return 1000000;
+	return d > dmin ? (int)d : dmin;
+}

@@ -46,4 +46,13 @@ enum shcap_kernelsum_flags {
 int shcap_kernelsum_velocity(const struct shcap_kernelsum_sources *src, size_t m,
                              const double *x, int flags, double eps, double *u);
 
+/* The degree of the source grid at which the plain sum is accurate to tol (relative) at
+ * targets at least gap away from a body whose nodes lie within R of its centre: the
+ * smallest d >= dmin with 10^(-0.9 - 0.6 d gap/R) <= tol, the envelope of the errors that
+ * t-kernelsum measures on a sphere for gap/R in 0.05..1 and d in 8..128 (the error is a
+ * function of d gap/R to within a factor 30, the envelope its worst). 0 < tol < 1,
+ * gap > 0, R > 0; the caller decides where the degree is too high for the plain sum and
+ * the near-singular rule (nearsing.h) takes over. */
+int shcap_kernelsum_degree(double gap, double R, double tol, int dmin);
+
 #endif

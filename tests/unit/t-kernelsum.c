@@ -242,6 +242,20 @@ int main(void)
 	ok(threads_agree(), "the sum is the same with 1 and 2 threads, bit for bit");
 	refusals();
 
+	/* The degree rule: the error at its degree within tol; the degree within 2x (and 8) of
+	 * the smallest even degree that meets tol. */
+	const double rule_gaps[] = { 1.0, 0.5, 0.2, 0.1 }, tols[] = { 1e-5, 1e-8 };
+	for (int k = 0; k < 2; k++)
+		for (int g = 0; g < 4; g++) {
+			const int d = shcap_kernelsum_degree(rule_gaps[g], 1.0, tols[k], 4);
+			int best = 4;
+			while (translating_error(best, rule_gaps[g]) > tols[k] && best < 400)
+				best += 2;
+			const double e = translating_error(d, rule_gaps[g]);
+			ok(e <= tols[k] && d <= 2 * best + 8, "degree rule, gap %g, tol %g: degree %d "
+			   "(smallest %d), error %.1e", rule_gaps[g], tols[k], d, best, e);
+		}
+
 	/* The plain quadrature against the gap, for the README's table. */
 	const double gaps[] = { 1.0, 0.5, 0.2, 0.1, 0.05, 0.02 };
 	const int qs[] = { 12, 24, 48 };
