@@ -1,6 +1,7 @@
 /* A run of the solver as stored in a file (shcap(5)): the scene and its settings
  * (/scene, params.h), the states at the output times (/state/t, /state/x, /state/u,
- * /state/h), streamed and flushed one by one so that a killed run keeps what it computed, and the run's record (/run).
+ * /state/h), streamed and flushed one by one so that a killed run keeps what it
+ * computed, and the run's record (/run).
  * shcap_run_execute() is the whole of shcap-step apart from option parsing. */
 #ifndef SHCAP_RUN_H
 #define SHCAP_RUN_H
