@@ -30,6 +30,7 @@ struct shcap_bie {
 	double *g, *dl, *c;   /* scratch: 3 x np, 3 x np, 3 x nc */
 	double *v, *bv;       /* 3 x nc: the last solution of the deflated equation, its b */
 	int have_v;
+	int hold;             /* keep v, bv as they are (shcap_bie_hold_start) */
 	shcap_stokes *s;      /* during a solve */
 	int status;           /* of the operator inside a solve */
 	long solves, iters;
@@ -280,9 +281,11 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 		return shcap_error(SHCAP_ENUMERIC, "the integral equation did not converge in %d "
 		                   "GMRES iterations (residual %.3g of %.3g wanted)", it,
 		                   SUNLinSolResNorm(e->ls), delta);
-	memcpy(e->v, x, 3 * nc * sizeof *x);
-	memcpy(e->bv, rhs, 3 * nc * sizeof *x);
-	e->have_v = 1;
+	if (!e->hold || !e->have_v) {
+		memcpy(e->v, x, 3 * nc * sizeof *x);
+		memcpy(e->bv, rhs, 3 * nc * sizeof *x);
+		e->have_v = 1;
+	}
 	/* u = v − κ/(1+κ) P v, with the flux of b: GMRES leaves a flux of the order of its
 	 * residual, which the volume would integrate (measured: a drift of 3e-6 per unit
 	 * time at tol 1e-6 where lambda = 1 keeps 4e-10); the exact solution's flux is
@@ -294,6 +297,8 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 		            (flux_v - flux_b) * e->wcoef[i];
 	return 0;
 }
+
+void shcap_bie_hold_start(shcap_bie *e, int on) { e->hold = on != 0; }
 
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest)
 {

@@ -35,6 +35,12 @@ void shcap_bie_free(shcap_bie *e);
 int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const double *ndS,
                     const double *b, double tol, double *u_coef);
 
+/* on != 0: every later solve starts from the last solution so far (and the change of
+ * the right-hand side since it), not from the solve before it, so that its result does
+ * not depend on which solves came in between (the columns of a dense operator measured
+ * on several threads, denseop.c); 0: from the solve before, the default. */
+void shcap_bie_hold_start(shcap_bie *e, int on);
+
 /* Iterations so far: solves, their total GMRES iterations, and the most in one solve. */
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest);
 

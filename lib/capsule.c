@@ -491,6 +491,12 @@ int shcap_capsule_set_solve_tol(shcap_capsule *c, double tol)
 	return 0;
 }
 
+void shcap_capsule_hold_start(shcap_capsule *c, int on)
+{
+	if (c->bie)
+		shcap_bie_hold_start(c->bie, on);
+}
+
 void shcap_capsule_solve_iterations(const shcap_capsule *c, long *solves, long *total,
                                     int *largest)
 {

@@ -27,6 +27,10 @@ void shcap_capsule_free(shcap_capsule *c);
 #define SHCAP_CAPSULE_SOLVE_TOL 1e-6
 /* Set that tolerance, 0 < tol < 1 (SHCAP_EINVAL otherwise; ignored for lambda = 1). */
 int shcap_capsule_set_solve_tol(shcap_capsule *c, double tol);
+/* on != 0: every later solve of that equation starts from the solution of the last
+ * one so far instead of the one before it, so that an evaluation's result does not
+ * depend on the evaluations in between (no effect for lambda = 1); 0: the default. */
+void shcap_capsule_hold_start(shcap_capsule *c, int on);
 /* The integral-equation solves so far, their GMRES iterations in all and the most in one
  * (all 0 for lambda = 1). */
 void shcap_capsule_solve_iterations(const shcap_capsule *c, long *solves, long *total,

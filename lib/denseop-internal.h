@@ -10,9 +10,13 @@
 
 typedef struct shcap_denseop shcap_denseop;
 
-/* Measure L for degree p with the capsule cap (its elastic motion; N + 1 evaluations)
- * about ref (3 x (p+1)²). NULL with shcap_errmsg() on failure. */
-shcap_denseop *shcap_denseop_alloc(int p, shcap_capsule *cap, const double *ref);
+/* Measure L for degree p, fine degree q, about ref (3 x (p+1)²) in the scene (its wall,
+ * if any, taken as it is: the caller removes it): the elastic motion of a capsule, the
+ * integral equation of lambda != 1 solved to 1e-11, the single layer on the fine degree;
+ * the N columns on the OpenMP threads, a capsule each, N + (threads) evaluations, the
+ * same L for any thread count. NULL with shcap_errmsg() on failure. */
+shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
+                                   const struct shcap_scene *scene);
 void shcap_denseop_free(shcap_denseop *d);
 /* vec <- (I − h L)^-1 vec. */
 void shcap_denseop_solve(shcap_denseop *d, double h, double *vec);
@@ -21,6 +25,8 @@ void shcap_denseop_apply(const shcap_denseop *d, const double *in, double *out);
 double shcap_denseop_max_rate(const shcap_denseop *d);
 /* Evaluations the measurement took, and the memory the operator holds. */
 long shcap_denseop_evals(const shcap_denseop *d);
+/* The threads the measurement used. */
+int shcap_denseop_threads(const shcap_denseop *d);
 size_t shcap_denseop_bytes(const shcap_denseop *d);
 
 #endif

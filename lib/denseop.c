@@ -2,12 +2,14 @@
  * spheroid), for the implicit steps: no rotational symmetry makes it block-diagonal, so
  * it is measured as a dense matrix in coefficient space, one column per coefficient
  * (N = 3 (p+1)² right-hand-side evaluations at start-up, by forward differences about
- * the reference), and brought once to real Schur form L = Z T Zᵀ (GSL, Francis QR):
+ * the reference, the columns shared among OpenMP threads), and brought once to real
+ * Schur form L = Z T Zᵀ (GSL, Francis QR):
  * Z orthogonal, T quasi-upper-triangular with 1x1 and 2x2 diagonal blocks. Each solve
  * of (I − h L) y = b is then Zᵀ, a back substitution through I − h T and Z: O(N²) for
  * any h, stable (Z is orthogonal; an eigenvector basis of the non-normal L need not be).
  * Interface: denseop-internal.h (used by sphereop.c). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +20,7 @@
 #include "denseop-internal.h"
 #include "sht.h"
 #include "status.h"
+#include "threads-internal.h"
 
 struct shcap_denseop {
 	size_t n;
@@ -25,6 +28,7 @@ struct shcap_denseop {
 	double *w, *y;      /* n scratch */
 	double max_rate;
 	long evals;
+	int threads;        /* of the measurement */
 };
 
 void shcap_denseop_free(shcap_denseop *d)
@@ -35,32 +39,94 @@ void shcap_denseop_free(shcap_denseop *d)
 	free(d);
 }
 
-/* Column j of L: (v(ref + eps e_j) − v(ref))/eps, v the elastic motion. */
-static int measure(shcap_denseop *d, shcap_capsule *cap, const double *ref)
+/* The capsule of one thread: as the scene (its wall already removed by the caller),
+ * the integral equation solved close to round-off (its floor is about 2e-13 of the
+ * right-hand side: the columns are differences of velocities) and the single layer on
+ * the top quadrature degree (the rung rule depends on the direction of a perturbation,
+ * as it is scale-free, and a linear operator must not: measured on a p = 6 red cell, L d
+ * off by 2 % otherwise). */
+static shcap_capsule *column_capsule(int p, int q, const double *ref,
+                                     const struct shcap_scene *scene)
+{
+	shcap_capsule *cap = shcap_capsule_alloc(p, q, ref, scene);
+
+	if (cap && (shcap_capsule_set_solve_tol(cap, 1e-11) || shcap_capsule_set_quad_tol(cap, 0))) {
+		shcap_capsule_free(cap);
+		return NULL;
+	}
+	return cap;
+}
+
+/* The columns of one thread's share, j = (v(ref + eps e_j) − v(ref))/eps, v the elastic
+ * motion, on its own capsule; the integral equation of each column starts from the
+ * reference's solution (shcap_capsule_hold_start), so that a column does not depend on
+ * which columns the thread computed before it: the same L for any thread count. The
+ * first failure (lowest column) is kept in *fail_j, *fail_st and msg. */
+static void measure_share(shcap_denseop *d, int p, int q, const double *ref,
+                          const struct shcap_scene *scene, size_t *fail_j, int *fail_st,
+                          char msg[512])
 {
 	const size_t n = d->n;
-	double *x = malloc(3 * n * sizeof *x), *v0 = x + n, *v = v0 + n;
-	int st;
+	shcap_capsule *cap = column_capsule(p, q, ref, scene);
+	double *x = malloc(3 * n * sizeof *x), *v0 = x ? x + n : NULL, *v = x ? v0 + n : NULL;
+	int st = cap && x ? 0 : SHCAP_ENOMEM;
+	size_t j_st = n; /* n: the set-up or the reference */
 
-	if (!x)
-		return shcap_error(SHCAP_ENOMEM, "no memory for the reference operator");
-	memcpy(x, ref, n * sizeof *x);
-	st = shcap_capsule_elastic_motion(cap, x, v0);
-	d->evals = 1;
-	for (size_t j = 0; j < n && !st; j++) {
+	if (!st) {
+		memcpy(x, ref, n * sizeof *x);
+		st = shcap_capsule_elastic_motion(cap, x, v0);
+		shcap_capsule_hold_start(cap, 1);
+#pragma omp atomic
+		d->evals++;
+	}
+#pragma omp for schedule(dynamic, 1)
+	for (size_t j = 0; j < n; j++) {
 		/* a step of 1e-7 of the shape's size: the truncation error of the difference
 		 * (eps times the curvature of the response) and its rounding (1e-16/eps) meet
 		 * there */
 		const double eps = 1e-7;
+		if (st)
+			continue;
 		x[j] = ref[j] + eps;
 		st = shcap_capsule_elastic_motion(cap, x, v);
 		x[j] = ref[j];
+		j_st = j;
+#pragma omp atomic
 		d->evals++;
 		for (size_t i = 0; i < n && !st; i++)
 			d->L[i * n + j] = (v[i] - v0[i]) / eps;
 	}
+	if (st)
+#pragma omp critical(shcap_denseop_error)
+		if (!*fail_st || j_st < *fail_j) {
+			*fail_st = st, *fail_j = j_st;
+			snprintf(msg, 512, "%s", cap && x ? shcap_errmsg() :
+			         "no memory for the reference operator");
+		}
+	shcap_capsule_free(cap);
 	free(x);
-	return st;
+}
+
+/* L on the threads of OpenMP, each with its capsule (one column an evaluation with no
+ * barrier inside: under load, a team of threads inside every evaluation spends more in
+ * its barriers than it gains, measured 3x the CPU time on two cores), plus one
+ * evaluation of the reference per thread. */
+static int measure(shcap_denseop *d, int p, int q, const double *ref,
+                   const struct shcap_scene *scene)
+{
+	size_t fail_j = 0;
+	int fail_st = 0, nthr = shcap_threads_team(SHCAP_THREADS_MAX);
+	char msg[512] = "";
+
+	if ((size_t)nthr > d->n)
+		nthr = (int)d->n;
+#pragma omp parallel num_threads(nthr)
+	measure_share(d, p, q, ref, scene, &fail_j, &fail_st, msg);
+	d->threads = nthr;
+	if (fail_st && fail_j == d->n)
+		return shcap_error(fail_st, "the reference operator, at the reference: %s", msg);
+	return fail_st ? shcap_error(fail_st, "the reference operator, column %zu: %s", fail_j,
+	                             msg) : 0;
 }
 
 /* T and Z of the real Schur form of L, and the largest |eigenvalue|. */
@@ -91,7 +157,8 @@ done:
 	return st;
 }
 
-shcap_denseop *shcap_denseop_alloc(int p, shcap_capsule *cap, const double *ref)
+shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
+                                   const struct shcap_scene *scene)
 {
 	shcap_denseop *d = calloc(1, sizeof *d);
 	size_t n = 3 * shcap_sht_ncoef(p);
@@ -104,7 +171,7 @@ shcap_denseop *shcap_denseop_alloc(int p, shcap_capsule *cap, const double *ref)
 	d->n = n;
 	d->Z = d->L + n * n, d->T = d->Z + n * n;
 	d->w = d->T + n * n, d->y = d->w + n;
-	if (measure(d, cap, ref) || schur(d)) {
+	if (measure(d, p, q, ref, scene) || schur(d)) {
 		shcap_denseop_free(d);
 		return NULL;
 	}
@@ -173,6 +240,7 @@ void shcap_denseop_apply(const shcap_denseop *d, const double *in, double *out)
 
 double shcap_denseop_max_rate(const shcap_denseop *d) { return d->max_rate; }
 long shcap_denseop_evals(const shcap_denseop *d) { return d->evals; }
+int shcap_denseop_threads(const shcap_denseop *d) { return d->threads; }
 size_t shcap_denseop_bytes(const shcap_denseop *d)
 {
 	return (3 * d->n * d->n + 2 * d->n) * sizeof(double);

@@ -90,7 +90,8 @@ static void degree1_map(int p, const double *x_coef, double a[9])
 
 /* Not a sphere: the dense operator, and the inverse of the reference's degree-1 map for
  * the frame of a shape (shcap_sphereop_frame). */
-static int measure_dense(shcap_sphereop *op, shcap_capsule *cap, const double *ref)
+static int measure_dense(shcap_sphereop *op, int q, const double *ref,
+                         const struct shcap_scene *scene)
 {
 	double a[9], det;
 
@@ -105,7 +106,7 @@ static int measure_dense(shcap_sphereop *op, shcap_capsule *cap, const double *r
 			op->ref1[3 * i + j] = (a[3 * i1 + j1] * a[3 * i2 + j2] -
 			                       a[3 * i1 + j2] * a[3 * i2 + j1]) / det;
 		}
-	if (!(op->dense = shcap_denseop_alloc(op->p, cap, ref)))
+	if (!(op->dense = shcap_denseop_alloc(op->p, q, ref, scene)))
 		return SHCAP_ENOMEM;
 	op->evals = shcap_denseop_evals(op->dense);
 	op->max_rate = shcap_denseop_max_rate(op->dense);
@@ -159,7 +160,7 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 {
 	shcap_sphereop *op;
 	struct shcap_scene free_space = *scene;
-	shcap_capsule *cap;
+	shcap_capsule *cap = NULL;
 	size_t ncP = shcap_sht_ncoef(p + 1), nc = shcap_sht_ncoef(p);
 	int st;
 
@@ -175,19 +176,20 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 	op->tmp = op->c + ncP;
 	op->vsh = shcap_vsh_alloc(p);
 	free_space.wall = 0;
-	cap = op->vsh ? shcap_capsule_alloc(p, q, ref_coef, &free_space) : NULL;
-	/* a viscosity contrast's integral equation solved close to round-off (its floor is
-	 * about 2e-13 of the right-hand side): the responses are differences of velocities
-	 * of perturbations */
-	st = cap ? shcap_capsule_set_solve_tol(cap, 1e-11) : SHCAP_ENOMEM;
-	/* the dense columns on the top quadrature degree: the degree the rung rule picks
-	 * depends on the direction of a perturbation (it is scale-free), and a linear
-	 * operator must not (measured on a p = 6 red cell: L d off by 2 % otherwise) */
-	if (!st && !is_sphere(p, ref_coef) && !(st = shcap_capsule_set_quad_tol(cap, 0)))
-		st = measure_dense(op, cap, ref_coef);
-	else if (!st)
-		st = measure(op, cap, ref_coef);
-	shcap_capsule_free(cap);
+	if (!op->vsh) {
+		st = SHCAP_ENOMEM;
+	} else if (!is_sphere(p, ref_coef)) {
+		st = measure_dense(op, q, ref_coef, &free_space); /* capsules of its own */
+	} else {
+		cap = shcap_capsule_alloc(p, q, ref_coef, &free_space);
+		/* a viscosity contrast's integral equation solved close to round-off (its floor
+		 * is about 2e-13 of the right-hand side): the responses are differences of
+		 * velocities of perturbations */
+		st = cap ? shcap_capsule_set_solve_tol(cap, 1e-11) : SHCAP_ENOMEM;
+		if (!st)
+			st = measure(op, cap, ref_coef);
+		shcap_capsule_free(cap);
+	}
 	if (st) {
 		shcap_sphereop_free(op);
 		return NULL;

@@ -90,6 +90,7 @@ enum { NI = 8 };               /* lanes of the image sums */
  * y, z (degree p); for the double layer n dS x, y, z (degree q), position, density u x,
  * y, z (degree p). Twice as many cos and sin Legendre sums. */
 enum { NF = 6, NF_DL = 9, NF_MAX = NF_DL };
+enum { NF_FIXED = 6 }; /* double layer: the fields n dS and position, fixed per surface */
 
 /* Image quadrature degree: the smallest d of q, 2q, 4q with h_min d / (π R) >= IMAGE_XI
  * (4q if none). Measured (t-stokes.c prints it): the degree-d error is about 1e-10
@@ -150,6 +151,12 @@ struct dlayer {
 	double *wimg;         /* 3 x np_p: image part */
 	int img_deg;
 	int subtract;         /* integrate u − u(x0) (the rigid-motion identity adds −u(x0)) */
+	/* the values of n dS and of the position (fields 0..5) at the rotated nodes of every
+	 * block and family, which do not change between the _apply calls of one _prepare:
+	 * stored by the first _apply, read by the others, which sum and transform the
+	 * density alone (npair x nblk x 4 x NF_FIXED x nt x BV vd) */
+	vd *fixed;
+	int have_fixed;
 };
 
 static inline size_t lidx(int n, int m) { return (size_t)n * (n + 1) / 2 + m; }
@@ -200,6 +207,7 @@ void shcap_stokes_free(shcap_stokes *s)
 		free(s->dl->nimg);
 		free(s->dl->uimg);
 		free(s->dl->wimg);
+		free(s->dl->fixed);
 		free(s->dl);
 	}
 	free(s);
@@ -464,9 +472,12 @@ static inline void sums6(const vd *restrict Pb, const double *restrict cf, int n
  * to n = q; the position and the density up to n = p); a_m = E ± O on the latitude and
  * its mirror; then phase (α, β) and fold modulo nt. */
 static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restrict g,
-                       int nfam)
+                       int nfam, int density_only)
 {
-	const int p = s->p, q = s->q, P1 = s->P + 1, nf = s->nf, nc = 2 * nf;
+	const int p = s->p, P1 = s->P + 1, nf = s->nf, nc = 2 * nf;
+	/* the density alone (the double layer's fields 6..8, degree p): the table and the
+	 * orders up to p, the same operations for what they compute */
+	const int q = density_only ? p : s->q, f0 = density_only ? NF_FIXED : 0;
 	const size_t fam = (size_t)nf * P1 * BV;
 	vd *restrict Pb = w->Pb, *restrict Ta = w->Ta, *restrict Tb = w->Tb;
 
@@ -513,13 +524,15 @@ static void block_sums(const shcap_stokes *s, struct scratch *w, const vd *restr
 				sm[v] = sm[v] * cp[v] + cm[v] * sp[v];
 				cm[v] = c;
 			}
-		sums6(Pm, cf, nc, 0, q - m, E);
-		sums6(Pm, cf, nc, 1, q - m, O);
-		for (int g = 6; m <= p && g < nc; g += 6) {
+		if (!density_only) {
+			sums6(Pm, cf, nc, 0, q - m, E);
+			sums6(Pm, cf, nc, 1, q - m, O);
+		}
+		for (int g = density_only ? 2 * NF_FIXED : 6; m <= p && g < nc; g += 6) {
 			sums6(Pm, cf + g, nc, 0, p - m, E + g);
 			sums6(Pm, cf + g, nc, 1, p - m, O + g);
 		}
-		for (int f = 0; f < nfield; f++)
+		for (int f = f0; f < nfield; f++)
 			FOR_V(v) {
 				vd *ta = Ta + ((size_t)f * P1 + r) * BV + v, *tb = Tb + ((size_t)f * P1 + r) * BV + v;
 				vd A = E[2 * f][v] + O[2 * f][v], B = E[2 * f + 1][v] + O[2 * f + 1][v];
@@ -670,14 +683,31 @@ static void run_unit(const shcap_stokes *s, struct scratch *w, int unit)
 		w->acc[i] = splat(0);
 	for (int blk = b0; blk < b1; blk++) {
 		const vd *g = s->geo + ((size_t)ip * s->nblk + blk) * 6 * BV;
+		/* double layer: the fixed fields of this block, stored or to store */
+		vd *fixed = nf == NF_DL ? s->dl->fixed + ((size_t)ip * s->nblk + blk) *
+		                                          4 * NF_FIXED * nt * BV : NULL;
+		const int reuse = fixed && s->dl->have_fixed;
+		const size_t row = (size_t)nt * BV; /* one field of one family in V */
 
 		for (size_t i = 0; i < nT; i++)
 			w->Ta[i] = w->Tb[i] = splat(0);
-		block_sums(s, w, g, nfam);
+		block_sums(s, w, g, nfam, reuse);
 		/* the position (fields 3..5) has orders m <= p only: Ta_P = 0 */
 		for (int i = 0; i < nfam * nf; i++)
-			transform(s, w->CS, w->Ta + (size_t)i * P1 * BV, w->Tb + (size_t)i * P1 * BV,
-			          i % nf < 3 ? s->P : s->p, w->V + (size_t)i * nt * BV);
+			if (!reuse || i % nf >= NF_FIXED)
+				transform(s, w->CS, w->Ta + (size_t)i * P1 * BV,
+				          w->Tb + (size_t)i * P1 * BV, i % nf < 3 ? s->P : s->p,
+				          w->V + (size_t)i * row);
+		/* the double layer's fixed fields to its store, or back from it (copied: the
+		 * kernel reads V faster than the store, measured 53 against 68 ms a column
+		 * of the p = 12 red cell's operator) */
+		for (int F = 0; fixed && F < nfam; F++) {
+			vd *V = w->V + (size_t)F * nf * row, *C = fixed + (size_t)F * NF_FIXED * row;
+			if (reuse)
+				memcpy(V, C, NF_FIXED * row * sizeof *V);
+			else
+				memcpy(C, V, NF_FIXED * row * sizeof *V);
+		}
 		if (nf == NF_DL) {
 			dlayer_block(s, w->acc, w->V, ip, g + 4 * BV);
 			if (nfam == 4)
@@ -918,6 +948,7 @@ static int dlayer_alloc(shcap_stokes *s)
 	dl->x = xalloc(3 * shcap_sht_ncoef(s->p), &fail);
 	dl->u0 = xalloc(3 * s->np_p, &fail);
 	dl->wimg = xalloc(3 * s->np_p, &fail);
+	dl->fixed = xalloc((size_t)s->npair * s->nblk * 4 * NF_FIXED * s->nt * BL, &fail);
 	if (s->wall) {
 		dl->nimg = xalloc(3 * s->img_ld, &fail);
 		dl->uimg = xalloc(3 * s->img_ld, &fail);
@@ -935,6 +966,7 @@ int shcap_stokes_double_layer_prepare(shcap_stokes *s, const double *x_coef, con
 
 	if ((st = dlayer_alloc(s)))
 		return st;
+	s->dl->have_fixed = 0;
 	memcpy(s->dl->x, x_coef, 3 * ncp * sizeof *x_coef);
 	for (int d = 0; d < 3; d++) {
 		shcap_sht_analyse(s->sq, ndS + d * s->np_q, s->dl->ncoef + d * ncq);
@@ -1017,6 +1049,7 @@ int shcap_stokes_double_layer_apply(shcap_stokes *s, const double *u_coef, doubl
 	s->nf = NF_DL;
 	pack_coefficients(s, dl->ncoef, dl->x, u_coef);
 	run_units(s);
+	dl->have_fixed = 1;
 	reduce_units(s, 4 * M_PI, w);
 	if (s->wall) {
 		image_dlayer(s, u_coef);

@@ -75,7 +75,7 @@ static void sphere(void)
 	size_t n = 3 * shcap_sht_ncoef(p);
 	double *d = malloc(3 * n * sizeof *d), *a = d + n, *b = a + n;
 	shcap_capsule *cap = shcap_capsule_alloc(p, q, m->ref, &sc);
-	shcap_denseop *dense = cap ? shcap_denseop_alloc(p, cap, m->ref) : NULL;
+	shcap_denseop *dense = cap ? shcap_denseop_alloc(p, q, m->ref, &sc) : NULL;
 	shcap_sphereop *blk = shcap_sphereop_alloc(p, q, m->ref, &sc);
 
 	if (ok(dense && blk, "dense and block operators measured")) {
@@ -86,8 +86,9 @@ static void sphere(void)
 		ok_abs(rel_diff(a, b, n), 0, 1e-6, "dense L d equals the block operator's (rel)");
 		ok_rel(shcap_denseop_max_rate(dense), shcap_sphereop_max_rate(blk), 1e-5,
 		       "the same largest rate %.6g", shcap_sphereop_max_rate(blk));
-		ok(shcap_denseop_evals(dense) == (long)n + 1, "%ld evaluations: 3 (p+1)^2 + 1",
-		   shcap_denseop_evals(dense));
+		ok(shcap_denseop_evals(dense) == (long)n + shcap_denseop_threads(dense),
+		   "%ld evaluations: 3 (p+1)^2 + 1 per thread (%d)", shcap_denseop_evals(dense),
+		   shcap_denseop_threads(dense));
 	}
 	shcap_sphereop_free(blk);
 	shcap_denseop_free(dense);
@@ -124,7 +125,7 @@ static void red_cell(void)
 	if (!ok(cap && op, "red cell, Skalak, lambda 5, KB 0.01: operator measured (%s)",
 	        op ? "dense" : shcap_errmsg()))
 		goto done;
-	ok(shcap_sphereop_evals(op) == (long)n + 1, "dense: %ld evaluations",
+	ok(shcap_sphereop_evals(op) >= (long)n + 1, "dense: %ld evaluations",
 	   shcap_sphereop_evals(op));
 	direction(p, d);
 	jacobian_fd(cap, m->ref, d, fd, n);
