@@ -10,6 +10,7 @@
 #include <omp.h>
 #endif
 
+#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_sf_legendre.h>
 
@@ -33,6 +34,11 @@ struct shcap_moments_workspace {
 	double *cs;               /* 2 (p+1): cos m φ, sin m φ */
 	const double *coef;       /* position coefficients of the current state */
 	double xc[3];             /* centre of mass of the current state */
+	/* the rest shape (shcap_moments_set_reference): its area element dA₀/dΩ times the
+	 * quadrature weight (np), its mean X̄ over dA₀ and the inverse of its second moment
+	 * G = ∫ (X − X̄)(X − X̄)ᵀ dA₀; its positions on the grid R (3 * np) */
+	int have_ref;
+	double *R, *wA0, A0, Xm[3], Ginv[9];
 };
 
 shcap_moments_workspace *shcap_moments_alloc(int p, int q)
@@ -62,7 +68,7 @@ shcap_moments_workspace *shcap_moments_alloc(int p, int q)
 	w->ncp = shcap_sht_ncoef(p);
 	w->ncq = shcap_sht_ncoef(q);
 	w->cq = malloc(w->ncq * sizeof(double));
-	w->X = malloc(17 * w->np * sizeof(double));
+	w->X = malloc(21 * w->np * sizeof(double));
 	w->leg = malloc(gsl_sf_legendre_array_n(p) * sizeof(double));
 	w->cs = malloc(2 * (size_t)(p + 1) * sizeof(double));
 	if (!w->cq || !w->X || !w->leg || !w->cs) {
@@ -76,6 +82,8 @@ shcap_moments_workspace *shcap_moments_alloc(int p, int q)
 	w->nS = w->U + 3 * w->np;
 	w->dS = w->nS + 3 * w->np;
 	w->g = w->dS + w->np;
+	w->R = w->g + w->np;
+	w->wA0 = w->R + 3 * w->np;
 	return w;
 }
 
@@ -350,6 +358,88 @@ static void add_double_layer(const shcap_moments_workspace *w, double ca, double
 	out->dN -= c * (W[0][0] - 2 * W[1][1] + W[2][2]) / (ca * out->volume);
 }
 
+int shcap_moments_set_reference(shcap_moments_workspace *w, const double *ref_coef)
+{
+	const size_t np = w->np;
+	const double *sn = shcap_sht_sin_theta(w->sht);
+	double G[9] = { 0 }, det;
+
+	w->have_ref = 0;
+	if (!ref_coef)
+		return 0;
+	/* the derivatives in the state's scratch: an evaluation synthesises its own */
+	synth3(w, ref_coef, w->R, w->Xt, w->Xp);
+	w->A0 = 0;
+	memset(w->Xm, 0, sizeof w->Xm);
+	for (size_t i = 0; i < np; i++) {
+		const double *xt = w->Xt, *xp = w->Xp;
+		double n0 = xt[np + i] * xp[2 * np + i] - xt[2 * np + i] * xp[np + i];
+		double n1 = xt[2 * np + i] * xp[i] - xt[i] * xp[2 * np + i];
+		double n2 = xt[i] * xp[np + i] - xt[np + i] * xp[i];
+		int j = (int)(i / w->nlon);
+		w->wA0[i] = shcap_sht_area_weight(w->sht, j) * sqrt(n0 * n0 + n1 * n1 + n2 * n2) / sn[j];
+		w->A0 += w->wA0[i];
+		for (int a = 0; a < 3; a++)
+			w->Xm[a] += w->wA0[i] * w->R[a * np + i];
+	}
+	for (int a = 0; a < 3; a++)
+		w->Xm[a] /= w->A0;
+	for (size_t i = 0; i < np; i++)
+		for (int a = 0; a < 3; a++)
+			for (int b = 0; b < 3; b++)
+				G[3 * a + b] += w->wA0[i] * (w->R[a * np + i] - w->Xm[a]) *
+				                (w->R[b * np + i] - w->Xm[b]);
+	det = G[0] * (G[4] * G[8] - G[5] * G[7]) - G[1] * (G[3] * G[8] - G[5] * G[6]) +
+	      G[2] * (G[3] * G[7] - G[4] * G[6]);
+	/* G is positive definite unless the rest surface lies in a plane */
+	if (!(w->A0 > 0) || !(det > 1e-12 * pow(G[0] + G[4] + G[8], 3)) || !isfinite(det))
+		return shcap_error(SHCAP_ENUMERIC, "moments: the rest shape is degenerate (area %g)",
+		                   w->A0);
+	for (int i = 0; i < 3; i++) /* inverse by cofactors (G symmetric) */
+		for (int j = 0; j < 3; j++) {
+			int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+			w->Ginv[3 * i + j] = (G[3 * i1 + j1] * G[3 * i2 + j2] -
+			                      G[3 * i1 + j2] * G[3 * i2 + j1]) / det;
+		}
+	w->have_ref = 1;
+	return 0;
+}
+
+/* d_rest and the stretches of the state on the grid (w->X) against the rest shape. */
+static int rest_deformation(const shcap_moments_workspace *w, struct shcap_moments *out)
+{
+	const size_t np = w->np;
+	double xm[3] = { 0 }, C[9] = { 0 }, F[9], V[9], s[3], work[3];
+	gsl_matrix_view Fm = gsl_matrix_view_array(F, 3, 3), Vm = gsl_matrix_view_array(V, 3, 3);
+	gsl_vector_view sv = gsl_vector_view_array(s, 3), wv = gsl_vector_view_array(work, 3);
+
+	out->d_rest = out->stretch_max = out->stretch_min = NAN;
+	if (!w->have_ref)
+		return 0;
+	for (size_t i = 0; i < np; i++)
+		for (int a = 0; a < 3; a++)
+			xm[a] += w->wA0[i] * w->X[a * np + i];
+	for (int a = 0; a < 3; a++)
+		xm[a] /= w->A0;
+	for (size_t i = 0; i < np; i++)
+		for (int a = 0; a < 3; a++)
+			for (int b = 0; b < 3; b++)
+				C[3 * a + b] += w->wA0[i] * (w->X[a * np + i] - xm[a]) *
+				                (w->R[b * np + i] - w->Xm[b]);
+	for (int a = 0; a < 3; a++) /* F = C G⁻¹ */
+		for (int b = 0; b < 3; b++)
+			F[3 * a + b] = C[3 * a] * w->Ginv[b] + C[3 * a + 1] * w->Ginv[3 + b] +
+			               C[3 * a + 2] * w->Ginv[6 + b];
+	/* singular values, descending (Golub-Reinsch) */
+	if (gsl_linalg_SV_decomp(&Fm.matrix, &Vm.matrix, &sv.vector, &wv.vector) ||
+	    !isfinite(s[0]) || !(s[2] >= 0))
+		return shcap_error(SHCAP_ENUMERIC, "moments: no stretches of the deformation");
+	out->stretch_max = s[0];
+	out->stretch_min = s[2];
+	out->d_rest = (s[0] - s[2]) / (s[0] + s[2]);
+	return 0;
+}
+
 int shcap_moments_eval(shcap_moments_workspace *w, double t, double gamma, double ca,
                        const double *x_coef, const double *u_coef, const double *f,
                        struct shcap_moments *out)
@@ -502,7 +592,7 @@ int shcap_moments_eval_lambda(shcap_moments_workspace *w, double t, double gamma
 	out->d_hat = (out->l_max - out->l_min) / (out->l_max + out->l_min);
 	if (!isfinite(out->d_hat) || !isfinite(out->d_taylor) || !isfinite(xc[0] + xc[1] + xc[2]))
 		return shcap_error(SHCAP_ENUMERIC, "moments: non-finite shape measures");
-	return 0;
+	return rest_deformation(w, out);
 }
 
 /* ---- a whole file ---- */
@@ -532,6 +622,12 @@ const struct shcap_moments_quantity shcap_moments_quantities[] = {
 	  "moment in the shear plane x-y"),
 	Q(inclination, "rad", 1, X,
 	  "angle of the L axis of the equivalent ellipse to x, towards +y"),
+	Q(d_rest, "1", 1, X,
+	  "deformation from the rest shape X (the mesh's reference): (s1 - s3)/(s1 + s3), s the "
+	  "principal stretches of F, the homogeneous deformation x - xm = F (X - Xm) closest to "
+	  "the surface's (least squares over the rest surface); 0 at rest for any reference"),
+	Q(stretch_max, "1", 1, X, "s1, the largest principal stretch of F (d_rest)"),
+	Q(stretch_min, "1", 1, X, "s3, the smallest principal stretch of F (d_rest)"),
 #undef Q
 };
 const size_t shcap_moments_nquantities =
@@ -640,6 +736,8 @@ static int workers_alloc(const struct shcap_moments_source *src, int nw, struct 
 			st = SHCAP_ENOMEM;
 			break;
 		}
+		if ((st = shcap_moments_set_reference(w[i].moments, m->ref)))
+			break;
 		if (!src->has_scene)
 			continue;
 		/* NULL for a law the membrane refuses (a Skalak C <= -1/2 read from /scene) */

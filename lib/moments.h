@@ -76,12 +76,28 @@ struct shcap_moments {
 	/* Inclination of the L axis to the flow direction x in the shear plane, radians in
 	 * (−π/2, π/2], positive towards +y. */
 	double inclination;
+	/* Deformation from the rest shape X (the reference, shcap_moments_set_reference):
+	 * F, the homogeneous deformation x − x̄ ≈ F (X − X̄) closest to the surface's in
+	 * least squares over the rest surface (material points: the same parameter label),
+	 *     F = [∫ (x − x̄)(X − X̄)ᵀ dA₀] [∫ (X − X̄)(X − X̄)ᵀ dA₀]⁻¹,
+	 * x̄, X̄ the means over dA₀, the rest shape's area element; its principal stretches
+	 * (singular values) s₁ >= s₂ >= s₃, and D_rest = (s₁ − s₃)/(s₁ + s₃), the D̂ of a
+	 * sphere deformed by F. 0 at rest and for any rigid motion of the rest shape, F
+	 * itself for an affine deformation of any rest shape. Dimensionless; NaN without a
+	 * reference. */
+	double d_rest;
+	double stretch_max, stretch_min;  /* s₁, s₃ */
 };
 
 /* Handle for surface degree p and quadrature degree q >= p (1 <= p). NULL with
  * shcap_errmsg() on failure. */
 shcap_moments_workspace *shcap_moments_alloc(int p, int q);
 void shcap_moments_free(shcap_moments_workspace *w);
+
+/* The rest shape ref_coef (3 x (p+1)^2, the mesh's reference) for d_rest and the
+ * stretches of later evaluations; NULL forgets it (they are NaN). Returns 0, or
+ * SHCAP_ENUMERIC for a degenerate rest shape (no area, or flat: no inverse). */
+int shcap_moments_set_reference(shcap_moments_workspace *w, const double *ref_coef);
 
 int shcap_moments_degree(const shcap_moments_workspace *w);      /* p */
 int shcap_moments_fine_degree(const shcap_moments_workspace *w); /* q */

@@ -40,6 +40,26 @@ report $? "ellipsoid: Taylor D = (A - B)/(A + B) in the shear plane"
 near "$(tsv_col ell.tsv area)" 13.3029576129659 1e-6
 report $? "ellipsoid: area within 1e-6 at fine degree 16"
 
+# --- the deformation from the rest shape: d_rest, stretch_max, stretch_min ---
+# the ellipsoid above rests as the unit sphere (its reference): an affine deformation of
+# it, so d_rest is D^ and the stretches are the semi-axes
+near "$(tsv_col ell.tsv d_rest)" 0.238095238095238 1e-10
+report $? "ellipsoid on a sphere reference: d_rest = D^ = (A - C)/(A + C)"
+near "$(tsv_col ell.tsv stretch_max)" 1.3 1e-10 && near "$(tsv_col ell.tsv stretch_min)" 0.8 1e-10
+report $? "and its largest and smallest stretches are A and C"
+shcap-mesh -q -p 8 --shape rbc --reference initial | shcap-moments -q --tsv >rbc.tsv
+near "$(tsv_col rbc.tsv d_rest)" 0 1e-10 &&
+	awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "d_hat") c = i }
+	    NR == 2 { exit !($c > 0.8) }' rbc.tsv
+report $? "red cell at rest (reference initial): D^ > 0.8 (the disc's shape), d_rest = 0"
+shcap-mesh -q -p 8 --shape rbc | shcap-moments -q --tsv >rbcs.tsv
+awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i }
+    NR == 2 { exit !($c["d_rest"] > 0.2 && $c["stretch_max"] > 1.2 && $c["stretch_min"] < 0.8) }' rbcs.tsv
+report $? "red cell on the sphere (pre-stressed): d_rest, stretches measure the way from the sphere"
+head -n 1 sphere.tsv | awk -F '\t' '{ exit !($(NF - 2) == "d_rest" && $(NF - 1) == "stretch_max" &&
+	$NF == "stretch_min" && $(NF - 3) == "inclination") }'
+report $? "--tsv: d_rest, stretch_max, stretch_min are the last columns, after inclination"
+
 # --- file output ---
 shcap-mesh -q -p 6 -o m6.h5
 shcap-moments -q -o mom.h5 m6.h5

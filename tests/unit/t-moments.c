@@ -251,6 +251,88 @@ static void check_ellipsoid_general(void)
 	free(x);
 }
 
+/* x = d + F X per coefficient: an affine map of the shape X (3 x ncoef(p)). */
+static void affine(int p, const double F[3][3], const double d[3], const double *X, double *x)
+{
+	size_t nc = shcap_sht_ncoef(p);
+
+	for (size_t i = 0; i < nc; i++)
+		for (int a = 0; a < 3; a++) {
+			x[a * nc + i] = (i == 0 ? d[a] * sqrt(4 * M_PI) : 0); /* Y_00 = 1/sqrt(4 pi) */
+			for (int b = 0; b < 3; b++)
+				x[a * nc + i] += F[a][b] * X[b * nc + i];
+		}
+}
+
+/* d_rest and the stretches against the rest shape: exact for an affine deformation of
+ * any rest shape (a rotated ellipsoid; the red cell), 0 at rest and for rigid motions,
+ * D̂ itself for a sphere deformed affinely, NaN without a reference. */
+static void check_rest_deformation(void)
+{
+	const int p = 8, q = 16;
+	const double s[3] = { 1.3, 1.0, 0.8 }, d[3] = { 0.4, 2.1, -0.3 }, zero[3] = { 0 };
+	struct shape ref = { { 1.2, 0.7, 0.9 }, { { 0 } }, { 0.2, 1.5, -0.1 } };
+	struct shape sph = { { 1, 1, 1 }, { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }, { 0, 2, 0 } };
+	double Q[3][3], P[3][3], F[3][3], *X, *S, *x = malloc(3 * shcap_sht_ncoef(p) * sizeof *x);
+	shcap_moments_workspace *w = shcap_moments_alloc(p, q);
+	struct shcap_moments m;
+	struct shcap_mesh_spec spec;
+	shcap_mesh *rbc = NULL;
+
+	/* F = Q diag(s) P^T: principal stretches s, a rotation on either side */
+	rotation(Q, 0.4, 1.1, -0.6);
+	rotation(P, -1.3, 0.5, 2.2);
+	for (int a = 0; a < 3; a++)
+		for (int b = 0; b < 3; b++) {
+			F[a][b] = 0;
+			for (int k = 0; k < 3; k++)
+				F[a][b] += Q[a][k] * s[k] * P[b][k];
+		}
+	rotation(ref.R, 0.9, 0.3, 1.7);
+	X = coef_of(p, &ref);
+	shcap_moments_eval(w, 0, 1, 0, X, NULL, NULL, &m);
+	ok(isnan(m.d_rest) && isnan(m.stretch_max) && isnan(m.stretch_min),
+	   "no reference: d_rest and the stretches are NaN");
+	ok(shcap_moments_set_reference(w, X) == 0, "rest shape: a rotated ellipsoid 1.2 : 0.7 : 0.9");
+	affine(p, F, d, X, x);
+	shcap_moments_eval(w, 0, 1, 0, x, NULL, NULL, &m);
+	/* measured up to 2.6e-15: the least-squares fit is exact for an affine map, with
+	 * any quadrature, so round-off alone */
+	ok_rel(m.stretch_max, 1.3, 1e-13, "affine map of an ellipsoid: largest stretch 1.3");
+	ok_rel(m.stretch_min, 0.8, 1e-13, "affine map of an ellipsoid: smallest stretch 0.8");
+	ok_rel(m.d_rest, 0.5 / 2.1, 1e-13, "d_rest = (1.3 - 0.8)/(1.3 + 0.8)");
+	affine(p, Q, d, X, x); /* a rigid motion of the rest shape */
+	shcap_moments_eval(w, 0, 1, 0, x, NULL, NULL, &m);
+	ok_abs(m.d_rest, 0, 1e-14, "rotated and translated rest shape: d_rest = 0");
+	ok_rel(m.stretch_max, 1, 1e-14, "and the stretches 1");
+	/* a sphere: d_rest is D̂ for an affine deformation (an ellipsoid of semi-axes s) */
+	S = coef_of(p, &sph);
+	shcap_moments_set_reference(w, S);
+	affine(p, F, zero, S, x);
+	shcap_moments_eval(w, 0, 1, 0, x, NULL, NULL, &m);
+	/* measured 5e-15: D̂ is refined to round-off (its own tests allow 1e-10) */
+	ok_rel(m.d_rest, m.d_hat, 1e-10, "sphere deformed by F: d_rest = D̂ = %.6f", m.d_hat);
+	ok_rel(m.stretch_max, m.l_max, 1e-10, "and the largest stretch is L'max");
+	/* the red cell at rest: D̂ measures the disc's own shape, d_rest none */
+	shcap_mesh_spec_default(&spec);
+	spec.p = p, spec.shape = SHCAP_MESH_RBC, spec.reference = SHCAP_MESH_REF_INITIAL;
+	if (ok(shcap_mesh_build(&spec, &rbc) == 0, "red cell mesh, stress-free as it is")) {
+		shcap_moments_set_reference(w, rbc->ref);
+		shcap_moments_eval(w, 0, 1, 0, rbc->x0, NULL, NULL, &m);
+		ok(m.d_hat > 0.8, "red cell at rest: D̂ = %.3f", m.d_hat);
+		ok_abs(m.d_rest, 0, 1e-14, "red cell at rest: d_rest = 0");
+		affine(p, F, d, rbc->ref, x);
+		shcap_moments_eval(w, 0, 1, 0, x, NULL, NULL, &m);
+		ok_rel(m.d_rest, 0.5 / 2.1, 1e-13, "red cell deformed by F: d_rest (s1 - s3)/(s1 + s3)");
+	}
+	ok(shcap_moments_set_reference(w, NULL) == 0, "the reference forgotten");
+	shcap_moments_eval(w, 0, 1, 0, x, NULL, NULL, &m);
+	ok(isnan(m.d_rest), "and d_rest NaN again");
+	shcap_mesh_free(rbc);
+	shcap_moments_free(w);
+	free(X), free(S), free(x);
+}
+
 /* A genuinely degree-p shape: D̂ from the refined extremum bounds a dense scan from
  * above and exceeds it by no more than the scan's resolution. */
 static void check_bumpy(void)
@@ -493,6 +575,8 @@ static int measure_by_hand(shcap_h5 *f, const struct shcap_moments_source *src,
 	const struct shcap_scene *sc = &src->par.scene;
 	shcap_moments_workspace *w = shcap_moments_alloc(m->p, m->q);
 	shcap_membrane *mb = shcap_membrane_alloc(m->p, m->q, m->ref, sc->law, sc->skalak_c);
+
+	shcap_moments_set_reference(w, m->ref);
 	double *x = malloc(6 * m->ncoef * sizeof *x), *u = x + 3 * m->ncoef, t;
 	double *load = malloc(3 * shcap_membrane_npoints(mb) * sizeof *load);
 	int st = 0;
@@ -747,6 +831,7 @@ int main(int argc, char **argv)
 	check_translated_sphere();
 	check_ellipsoid_shear_plane();
 	check_ellipsoid_general();
+	check_rest_deformation();
 	check_bumpy();
 	check_velocity();
 	check_stresslet();
