@@ -11,6 +11,8 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 
+#include <gsl/gsl_linalg.h>
+
 #include "bie.h"
 #include "sht.h"
 #include "status.h"
@@ -31,6 +33,10 @@ struct shcap_bie {
 	double *v, *bv;       /* 3 x nc: the last solution of the deflated equation, its b */
 	int have_v;
 	int hold;             /* keep v, bv as they are (shcap_bie_hold_start) */
+	/* shcap_bie_precondition: the dense deflated operator, LU-factorised, and scratch */
+	double *M;
+	gsl_matrix_view lu;
+	gsl_permutation *perm;
 	shcap_stokes *s;      /* during a solve */
 	int status;           /* of the operator inside a solve */
 	long solves, iters;
@@ -54,6 +60,8 @@ void shcap_bie_free(shcap_bie *e)
 		SUNContext_Free(&e->ctx);
 	shcap_sht_free(e->sht);
 	free(e->X);
+	free(e->M);
+	gsl_permutation_free(e->perm);
 	free(e);
 }
 
@@ -216,25 +224,84 @@ static double project(shcap_bie *e, const double *v, double *out)
 	return flux;
 }
 
-/* z = v − κ (A v + P v − w ⟨n, v⟩): the deflated operator, for GMRES. */
-static int atimes(void *data, N_Vector vv, N_Vector zz)
+/* z = v − κ (A v + P v − w ⟨n, v⟩): the deflated operator. */
+static int deflated(shcap_bie *e, const double *v, double *z)
 {
-	shcap_bie *e = data;
-	const double *v = N_VGetArrayPointer(vv);
-	double *z = N_VGetArrayPointer(zz), flux;
 	const size_t nc = e->nc, np = e->np;
+	double flux;
 	int st;
 
-	if ((st = shcap_stokes_double_layer_apply(e->s, v, e->dl))) {
-		e->status = st;
-		return -1; /* unrecoverable: SPGMR stops */
-	}
+	if ((st = shcap_stokes_double_layer_apply(e->s, v, e->dl)))
+		return st;
 	for (int k = 0; k < 3; k++)
 		shcap_sht_analyse(e->sht, e->dl + k * np, z + k * nc);
 	flux = project(e, v, e->c);
 	for (size_t i = 0; i < 3 * nc; i++)
 		z[i] = v[i] - e->kappa * (z[i] + e->c[i] - e->wcoef[i] * flux);
 	return 0;
+}
+
+/* The deflated operator for GMRES. */
+static int atimes(void *data, N_Vector vv, N_Vector zz)
+{
+	shcap_bie *e = data;
+	int st = deflated(e, N_VGetArrayPointer(vv), N_VGetArrayPointer(zz));
+
+	if (st) {
+		e->status = st;
+		return -1; /* unrecoverable: SPGMR stops */
+	}
+	return 0;
+}
+
+/* z = M0⁻¹ r, M0 the dense deflated operator of shcap_bie_precondition. */
+static int psolve(void *data, N_Vector rr, N_Vector zz, sunrealtype tol, int lr)
+{
+	shcap_bie *e = data;
+	const size_t n = 3 * e->nc;
+	gsl_vector_view r = gsl_vector_view_array(N_VGetArrayPointer(rr), n);
+	gsl_vector_view z = gsl_vector_view_array(N_VGetArrayPointer(zz), n);
+
+	(void)tol, (void)lr;
+	return gsl_linalg_LU_solve(&e->lu.matrix, e->perm, &r.vector, &z.vector) ? -1 : 0;
+}
+
+int shcap_bie_precondition(shcap_bie *e)
+{
+	const size_t n = 3 * e->nc;
+	double *v, *z;
+	int st = 0, sign;
+
+	if (!e->have_v || !e->s)
+		return shcap_error(SHCAP_EINVAL, "no surface to precondition at: solve first");
+	if (e->M)
+		return 0;
+	e->M = malloc((n * n + 2 * n) * sizeof *e->M);
+	e->perm = gsl_permutation_alloc(n);
+	if (!e->M || !e->perm)
+		return shcap_error(SHCAP_ENOMEM, "no memory for the preconditioner (%zu x %zu)", n, n);
+	v = e->M + n * n, z = v + n;
+	memset(v, 0, n * sizeof *v);
+	/* column k: the operator on the unit vector e_k (row-major M, hence the stride) */
+	for (size_t k = 0; k < n && !st; k++) {
+		v[k] = 1;
+		st = deflated(e, v, z);
+		v[k] = 0;
+		for (size_t i = 0; i < n; i++)
+			e->M[i * n + k] = z[i];
+	}
+	e->lu = gsl_matrix_view_array(e->M, n, n);
+	if (!st && gsl_linalg_LU_decomp(&e->lu.matrix, e->perm, &sign))
+		st = shcap_error(SHCAP_ENUMERIC, "the preconditioner's LU factorisation failed");
+	if (!st && (SUNLinSol_SPGMRSetPrecType(e->ls, SUN_PREC_RIGHT) ||
+	            SUNLinSolSetPreconditioner(e->ls, e, NULL, psolve) ||
+	            SUNLinSolInitialize(e->ls) || SUNLinSolSetup(e->ls, NULL)))
+		st = shcap_error(SHCAP_ENOMEM, "GMRES (SUNDIALS SPGMR): cannot set the preconditioner");
+	if (st) {
+		free(e->M), e->M = NULL;
+		gsl_permutation_free(e->perm), e->perm = NULL;
+	}
+	return st;
 }
 
 int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const double *ndS,

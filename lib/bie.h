@@ -41,6 +41,14 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
  * on several threads, denseop.c); 0: from the solve before, the default. */
 void shcap_bie_hold_start(shcap_bie *e, int on);
 
+/* Precondition the later solves (GMRES from the right) with the dense deflated operator
+ * of the surface of the last solve, LU-factorised: 3 (p+1)^2 applications of the double
+ * layer and 3 (p+1)^2 x 3 (p+1)^2 doubles, for many solves on surfaces close to that
+ * one (the columns of a dense operator, denseop.c), which then take an iteration or two
+ * instead of several. Once: a second call keeps the first preconditioner. Returns 0,
+ * SHCAP_EINVAL before any solve, SHCAP_ENOMEM, SHCAP_ENUMERIC (a singular operator). */
+int shcap_bie_precondition(shcap_bie *e);
+
 /* Iterations so far: solves, their total GMRES iterations, and the most in one solve. */
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest);
 

@@ -31,6 +31,12 @@ int shcap_capsule_set_solve_tol(shcap_capsule *c, double tol);
  * one so far instead of the one before it, so that an evaluation's result does not
  * depend on the evaluations in between (no effect for lambda = 1); 0: the default. */
 void shcap_capsule_hold_start(shcap_capsule *c, int on);
+/* With lambda != 1: precondition the later solves of that equation with its dense
+ * operator on the surface of the last evaluation (3 (p+2)^2 double-layer applications
+ * and an LU factorisation, once), for many evaluations of shapes close to that one (the
+ * columns of the dense operator of a non-spherical reference). Returns 0 (and does
+ * nothing for lambda = 1), or as shcap_bie_precondition. */
+int shcap_capsule_precondition(shcap_capsule *c);
 /* The integral-equation solves so far, their GMRES iterations in all and the most in one
  * (all 0 for lambda = 1). */
 void shcap_capsule_solve_iterations(const shcap_capsule *c, long *solves, long *total,

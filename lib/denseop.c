@@ -76,6 +76,11 @@ static void measure_share(shcap_denseop *d, int p, int q, const double *ref,
 		memcpy(x, ref, n * sizeof *x);
 		st = shcap_capsule_elastic_motion(cap, x, v0);
 		shcap_capsule_hold_start(cap, 1);
+		/* lambda != 1: each column's equation differs from the reference's by O(eps),
+		 * so its dense operator, factorised once, leaves GMRES an iteration or two
+		 * (measured: 6.7 a column without, p = 12 red cell, lambda 5) */
+		if (!st)
+			st = shcap_capsule_precondition(cap);
 #pragma omp atomic
 		d->evals++;
 	}

@@ -7,6 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "capsule.h"
 #include "denseop-internal.h"
 #include "membrane.h"
@@ -130,9 +134,11 @@ static void red_cell(void)
 	direction(p, d);
 	jacobian_fd(cap, m->ref, d, fd, n);
 	shcap_sphereop_apply(op, NULL, d, lin);
-	/* measured 8.8e-7 (1.4e-6 rotated): the forward differences of the columns and
-	 * the integral equation's 1e-11 over their step 1e-7; 5e-6 is 3.5 times the larger */
-	ok_abs(rel_diff(lin, fd, n), 0, 5e-6, "L d equals the solver's Jacobian (central "
+	/* measured 3.9e-7 (6.5e-7 rotated): the forward differences of the columns and
+	 * the integral equation's 1e-11 over their step 1e-7 (preconditioned, its GMRES
+	 * ends further below that; 2.1e-6 without, 8.8e-6 with each column started from
+	 * the one before); 2e-6 is 3 times the larger */
+	ok_abs(rel_diff(lin, fd, n), 0, 2e-6, "L d equals the solver's Jacobian (central "
 	       "differences) in a random direction");
 	/* solve inverts I - h L */
 	memcpy(y, d, n * sizeof *y);
@@ -156,10 +162,85 @@ static void red_cell(void)
 	ok_abs(re, 0, 1e-12, "it is the rotation applied");
 	jacobian_fd(cap, xr, d, fd, n);
 	shcap_sphereop_apply(op, R, d, lin);
-	ok_abs(rel_diff(lin, fd, n), 0, 5e-6, "for the rotated cell the Jacobian is R L R^T");
+	ok_abs(rel_diff(lin, fd, n), 0, 2e-6, "for the rotated cell the Jacobian is R L R^T");
 done:
 	shcap_sphereop_free(op);
 	shcap_capsule_free(cap);
+	shcap_mesh_free(m);
+	free(d);
+}
+
+/* 3. The columns on threads and the preconditioned integral equation: the same L for 1
+ * and 2 threads, bit for bit; a held, preconditioned capsule gives a perturbed shape's
+ * velocity as the plain one does, in an iteration or two. */
+static void threads_and_preconditioner(void)
+{
+	const int p = 5, q = 10;
+	struct shcap_mesh_spec spec;
+	shcap_mesh *m = NULL;
+	struct shcap_scene sc = { .ca = 0.1, .wall = 0, .law = SHCAP_LAW_SKALAK, .skalak_c = 1,
+	                          .lambda = 5, .kb = 0.01 };
+	shcap_mesh_spec_default(&spec);
+	spec.p = p, spec.u = 2;
+	spec.shape = SHCAP_MESH_RBC;
+	spec.reference = SHCAP_MESH_REF_INITIAL;
+	if (!ok(shcap_mesh_build(&spec, &m) == 0, "red cell, p = 5: mesh"))
+		return;
+	size_t n = 3 * shcap_sht_ncoef(p);
+	double *d = malloc(5 * n * sizeof *d), *a = d + n, *b = a + n, *x = b + n, *v = x + n;
+	shcap_denseop *one, *two;
+	int before = 1;
+#ifdef _OPENMP
+	before = omp_get_max_threads();
+	omp_set_num_threads(1);
+#endif
+	one = shcap_denseop_alloc(p, q, m->ref, &sc);
+#ifdef _OPENMP
+	omp_set_num_threads(2);
+#endif
+	two = shcap_denseop_alloc(p, q, m->ref, &sc);
+#ifdef _OPENMP
+	omp_set_num_threads(before);
+#endif
+	if (ok(one && two, "lambda 5 operator measured on 1 and on %d threads",
+	       two ? shcap_denseop_threads(two) : 0)) {
+		int same = 1;
+		for (size_t j = 0; j < n && same; j++) {
+			memset(d, 0, n * sizeof *d);
+			d[j] = 1;
+			shcap_denseop_apply(one, d, a);
+			shcap_denseop_apply(two, d, b);
+			same = !memcmp(a, b, n * sizeof *a);
+		}
+		ok(same, "the same L to the last bit");
+	}
+	/* a perturbed shape on a plain capsule and on a held, preconditioned one */
+	shcap_capsule *plain = shcap_capsule_alloc(p, q, m->ref, &sc);
+	shcap_capsule *pre = shcap_capsule_alloc(p, q, m->ref, &sc);
+	long s0, s1, it0, it1, it2;
+	int most;
+	shcap_capsule_set_solve_tol(plain, 1e-11), shcap_capsule_set_solve_tol(pre, 1e-11);
+	shcap_capsule_elastic_motion(pre, m->ref, v);
+	shcap_capsule_hold_start(pre, 1);
+	ok(shcap_capsule_precondition(pre) == 0, "preconditioner at the reference");
+	ok(shcap_capsule_precondition(plain) != 0, "no preconditioner before a solve (%s)",
+	   shcap_errmsg());
+	direction(p, d);
+	for (size_t i = 0; i < n; i++)
+		x[i] = m->ref[i] + 1e-7 * d[i]; /* a column's step */
+	shcap_capsule_solve_iterations(pre, &s0, &it0, &most);
+	shcap_capsule_elastic_motion(pre, x, a);
+	shcap_capsule_solve_iterations(pre, &s1, &it1, &most);
+	shcap_capsule_elastic_motion(plain, x, b);
+	shcap_capsule_solve_iterations(plain, &s0, &it2, &most);
+	/* both solves stop at 1e-11 of the right-hand side: measured 5.5e-12 apart */
+	ok_abs(rel_diff(a, b, n), 0, 2e-11, "preconditioned: the same velocity as without");
+	/* measured 1 (the plain capsule, from its first guess: 12) */
+	ok(it1 - it0 <= 2, "in %ld GMRES iterations (without: %ld)", it1 - it0, it2);
+	shcap_capsule_free(plain);
+	shcap_capsule_free(pre);
+	shcap_denseop_free(one);
+	shcap_denseop_free(two);
 	shcap_mesh_free(m);
 	free(d);
 }
@@ -169,5 +250,6 @@ int main(void)
 	srand(7);
 	sphere();
 	red_cell();
+	threads_and_preconditioner();
 	return done_testing();
 }
