@@ -28,7 +28,7 @@ static const char usage[] =
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
 	"                  [--max-volume-drift E] [--max-top-energy E] [--estimate]\n"
-	"                  [--resume]\n"
+	"                  [--operator FILE] [--resume]\n"
 	"                  [-o file] [file]\n";
 
 static const char help[] =
@@ -65,6 +65,10 @@ static const char help[] =
 	"      --estimate           also estimate the run's error in space and time (a\n"
 	"                           companion at degree max(4, p/2), about 1.2x the cost;\n"
 	"                           shcap-moments and shcap-lag report the errors)\n"
+	"      --operator=FILE      the implicit methods' dense operator of a reference\n"
+	"                           that is not a sphere: read from FILE when it holds this\n"
+	"                           mesh's and scene's (any Ca), else measured and written\n"
+	"                           there; a file of another mesh or scene is refused\n"
 	"      --resume             continue the unfinished run in FILE.partial (needs -o)\n"
 	"  -o, --output=FILE        write FILE (default -, standard output)\n"
 	"  -q, --quiet              no progress display\n"
@@ -74,7 +78,7 @@ static const char help[] =
 enum {
 	OPT_CA = 256, OPT_OMEGA, OPT_FLOW, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_LAMBDA,
 	OPT_T_END, OPT_PERIODS, OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME,
-	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE
+	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE, OPT_OPERATOR
 };
 
 static const struct option longopts[] = {
@@ -97,6 +101,7 @@ static const struct option longopts[] = {
 	{ "max-volume-drift", required_argument, NULL, OPT_DRIFT },
 	{ "max-top-energy", required_argument, NULL, OPT_TOP },
 	{ "estimate", no_argument, NULL, OPT_ESTIMATE },
+	{ "operator", required_argument, NULL, OPT_OPERATOR },
 	{ "resume", no_argument, NULL, OPT_RESUME },
 	{ "output", required_argument, NULL, 'o' },
 	{ "quiet", no_argument, NULL, 'q' },
@@ -211,6 +216,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_DRIFT: scene_number("max_volume_drift", &p->limits.max_volume_drift); break;
 		case OPT_TOP: scene_number("max_top_energy", &p->limits.max_top_energy); break;
 		case OPT_ESTIMATE: p->estimate = 1; break;
+		case OPT_OPERATOR: p->operator_path = optarg; break;
 		case OPT_RESUME: o->resume = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'q': tool_quiet = 1; break;
@@ -337,6 +343,12 @@ int main(int argc, char **argv)
 		tool_keep(out);
 		return tool_exit_status(st);
 	}
+	/* a refused or unreadable operator file: its name, not the output's */
+	if (st && o.par.operator_path &&
+	    !strncmp(shcap_errmsg(), o.par.operator_path, strlen(o.par.operator_path)) &&
+	    !strncmp(shcap_errmsg() + strlen(o.par.operator_path), ": ", 2))
+		tool_die(st, o.par.operator_path, "%s",
+		         shcap_errmsg() + strlen(o.par.operator_path) + 2);
 	if (st)
 		tool_die(st, o.out, NULL);
 	tool_commit(out);

@@ -29,4 +29,12 @@ long shcap_denseop_evals(const shcap_denseop *d);
 int shcap_denseop_threads(const shcap_denseop *d);
 size_t shcap_denseop_bytes(const shcap_denseop *d);
 
+/* For a file: N, and L, Z, T one after the other (3 N² doubles, row-major). */
+size_t shcap_denseop_size(const shcap_denseop *d);
+const double *shcap_denseop_data(const shcap_denseop *d);
+/* The operator of stored L, Z, T (3 N² doubles, copied) times scale (another Ca:
+ * L ∝ 1/Ca), its largest rate (times |scale|) and its measurement's evaluations. */
+shcap_denseop *shcap_denseop_from(size_t n, const double *LZT, double scale, double max_rate,
+                                  long evals);
+
 #endif

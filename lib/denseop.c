@@ -183,6 +183,31 @@ shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
 	return d;
 }
 
+shcap_denseop *shcap_denseop_from(size_t n, const double *LZT, double scale, double max_rate,
+                                  long evals)
+{
+	shcap_denseop *d = calloc(1, sizeof *d);
+
+	if (!d || !(d->L = malloc((3 * n * n + 2 * n) * sizeof(double)))) {
+		free(d);
+		shcap_error(SHCAP_ENOMEM, "no memory for the reference operator (%zu x %zu)", n, n);
+		return NULL;
+	}
+	d->n = n;
+	d->Z = d->L + n * n, d->T = d->Z + n * n;
+	d->w = d->T + n * n, d->y = d->w + n;
+	memcpy(d->L, LZT, 3 * n * n * sizeof *d->L);
+	/* L = Z T Zᵀ at another Ca: L and T scale, Z stays (scale 1 leaves every bit) */
+	for (size_t i = 0; scale != 1 && i < n * n; i++)
+		d->L[i] *= scale, d->T[i] *= scale;
+	d->max_rate = max_rate * fabs(scale);
+	d->evals = evals;
+	return d;
+}
+
+size_t shcap_denseop_size(const shcap_denseop *d) { return d->n; }
+const double *shcap_denseop_data(const shcap_denseop *d) { return d->L; }
+
 /* y <- (I − h T)^-1 w: back substitution over the 1x1 and 2x2 diagonal blocks. */
 static void back_substitute(const shcap_denseop *d, double h, const double *w, double *y)
 {

@@ -63,7 +63,8 @@ static const char *quad_text(const struct shcap_run_report *r, char *buf, size_t
 }
 
 static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
-                        const struct shcap_run_report *r, const char *status)
+                        const struct shcap_run_report *r, const char *status,
+                        const char *par_operator)
 {
 	char used[128];
 	const char *g = "/run";
@@ -86,9 +87,13 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	    (st = shcap_h5_set_string(f, g, "status", status)))
 		return st;
 	/* the implicit methods' operator */
-	if (s->op_evals && ((st = shcap_h5_set_int(f, g, "operator_evals", s->op_evals, NULL)) ||
-	                    (st = shcap_h5_set_double(f, g, "operator_seconds", s->op_seconds, "s")) ||
-	                    (st = shcap_h5_set_double(f, g, "operator_bytes", s->op_bytes, "B"))))
+	if ((s->op_evals || s->op_loaded) &&
+	    ((st = shcap_h5_set_int(f, g, "operator_evals", s->op_evals, NULL)) ||
+	     (st = shcap_h5_set_double(f, g, "operator_seconds", s->op_seconds, "s")) ||
+	     (st = shcap_h5_set_double(f, g, "operator_bytes", s->op_bytes, "B"))))
+		return st;
+	/* --operator: read from the file (1), or measured and written there (0) */
+	if (par_operator && (st = shcap_h5_set_int(f, g, "operator_loaded", s->op_loaded, NULL)))
 		return st;
 	/* what the estimate did (--estimate only; /estimate holds it all) */
 	if (r->estimate_degree > 0) {
@@ -149,7 +154,7 @@ static int capsule_open(shcap_capsule **cap, const shcap_mesh *m,
 /* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
 static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_mesh *m,
                      const struct shcap_run_params *par,
-                     const struct shcap_stepper_limits *limits)
+                     const struct shcap_stepper_limits *limits, const char *op_path)
 {
 	size_t nc = m->ncoef;
 	int st;
@@ -161,8 +166,8 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
 	L->u = L->x + 3 * nc;
 	if ((st = capsule_open(&L->cap, m, &par->scene, par)))
 		return st;
-	if (!(L->stp = shcap_stepper_alloc(L->cap, par->method, par->tol, limits)))
-		return SHCAP_EINVAL;
+	if (!(L->stp = shcap_stepper_alloc_file(L->cap, par->method, par->tol, limits, op_path)))
+		return strstr(shcap_errmsg(), "operator") && op_path ? SHCAP_EFORMAT : SHCAP_EINVAL;
 	shcap_stepper_set_volume0(L->stp, shcap_capsule_volume(L->cap, m->x0));
 	return 0;
 }
@@ -381,7 +386,7 @@ static int companion_leg(shcap_h5 *f, const shcap_mesh *mesh, int pc,
 
 	lim.max_top_energy = INFINITY;
 	if (!(st = shcap_mesh_resize(mesh, pc, &mc)) &&
-	    !(st = leg_alloc(&L, f, EST_SPACE, mc, par, &lim)) &&
+	    !(st = leg_alloc(&L, f, EST_SPACE, mc, par, &lim, NULL)) &&
 	    !(st = start_companion(&L, par)))
 		st = march(&L, par, stop);
 	if (L.stp) {
@@ -470,7 +475,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 #else
 	report->threads = 1;
 #endif
-	if (!(st = leg_alloc(&L, f, "/state", mesh, par, &par->limits))) {
+	if (!(st = leg_alloc(&L, f, "/state", mesh, par, &par->limits, par->operator_path))) {
 		shcap_stepper_set_progress(L.stp, progress, ctx);
 		if (!par->estimate || !(st = estimate_alloc(&L, par)))
 			if (!(st = start(&L, par, resume)))
@@ -488,7 +493,7 @@ int shcap_run_execute(shcap_h5 *f, const shcap_mesh *mesh,
 	else
 		snprintf(status, sizeof status, "%s: %s", shcap_strerror(st), shcap_errmsg());
 	if (L.n > 0) {
-		int s2 = write_record(f, &par->scene, report, status);
+		int s2 = write_record(f, &par->scene, report, status, par->operator_path);
 		if (!st && !s2)
 			s2 = shcap_h5_set_int(f, "/state", "complete", 1, NULL);
 		if (!st)

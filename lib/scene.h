@@ -54,6 +54,8 @@ struct shcap_run_params {
 	double quad_tol;    /* quadrature tolerance of the single layer (capsule.h) */
 	int method;         /* enum shcap_method */
 	struct shcap_stepper_limits limits;
+	const char *operator_path; /* shcap-step --operator: the dense operator's file
+	                       (sphereop.h), NULL without; a choice of the run, not in /scene */
 	int estimate;       /* shcap-step --estimate: also write /estimate (estimate.h); a
 	                       choice of the run, not part of /scene */
 };

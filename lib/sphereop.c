@@ -5,13 +5,18 @@
  * steps of stepper.c. A reference that is not a sphere has no such blocks: its operator
  * is the dense one of denseop.c, used through the same interface. Interface:
  * sphereop.h. */
+#include <errno.h>
 #include <math.h>
+#include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_linalg.h>
 
 #include "denseop-internal.h"
+#include "h5io.h"
 #include "sht.h"
 #include "sphereop.h"
 #include "status.h"
@@ -88,8 +93,8 @@ static void degree1_map(int p, const double *x_coef, double a[9])
 			a[3 * k + l] = x_coef[k * nc + col[l]];
 }
 
-/* Not a sphere: the dense operator, and the inverse of the reference's degree-1 map for
- * the frame of a shape (shcap_sphereop_frame). */
+/* Not a sphere: the inverse of the reference's degree-1 map for the frame of a shape
+ * (shcap_sphereop_frame), and the dense operator (scene NULL: that alone). */
 static int measure_dense(shcap_sphereop *op, int q, const double *ref,
                          const struct shcap_scene *scene)
 {
@@ -106,6 +111,8 @@ static int measure_dense(shcap_sphereop *op, int q, const double *ref,
 			op->ref1[3 * i + j] = (a[3 * i1 + j1] * a[3 * i2 + j2] -
 			                       a[3 * i1 + j2] * a[3 * i2 + j1]) / det;
 		}
+	if (!scene) /* the operator comes from a file */
+		return 0;
 	if (!(op->dense = shcap_denseop_alloc(op->p, q, ref, scene)))
 		return SHCAP_ENOMEM;
 	op->evals = shcap_denseop_evals(op->dense);
@@ -155,16 +162,12 @@ static double block_max_rate(const double *B, int full)
 	return sqrt(fabs(det)); /* complex pair: modulus */
 }
 
-shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
-                                     const struct shcap_scene *scene)
+/* The handle without an operator; NULL with shcap_errmsg() on failure. */
+static shcap_sphereop *op_new(int p)
 {
-	shcap_sphereop *op;
-	struct shcap_scene free_space = *scene;
-	shcap_capsule *cap = NULL;
 	size_t ncP = shcap_sht_ncoef(p + 1), nc = shcap_sht_ncoef(p);
-	int st;
+	shcap_sphereop *op = calloc(1, sizeof *op);
 
-	op = calloc(1, sizeof *op);
 	if (!op || !(op->blk = calloc(5 * (p + 2) + 3 * ncP + 3 * nc, sizeof(double)))) {
 		free(op);
 		shcap_error(SHCAP_ENOMEM, "no memory for the sphere operator");
@@ -175,6 +178,19 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 	op->a = op->tor + (p + 2), op->b = op->a + ncP, op->c = op->b + ncP;
 	op->tmp = op->c + ncP;
 	op->vsh = shcap_vsh_alloc(p);
+	return op;
+}
+
+shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
+                                     const struct shcap_scene *scene)
+{
+	shcap_sphereop *op;
+	struct shcap_scene free_space = *scene;
+	shcap_capsule *cap = NULL;
+	int st;
+
+	if (!(op = op_new(p)))
+		return NULL;
 	free_space.wall = 0;
 	if (!op->vsh) {
 		st = SHCAP_ENOMEM;
@@ -198,6 +214,170 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 		op->max_rate = fmax(op->max_rate, block_max_rate(op->blk + 4 * J, J <= p - 1));
 		op->max_rate = fmax(op->max_rate, fabs(op->tor[J]));
 	}
+	return op;
+}
+
+/* ---- the dense operator in a file (shcap_sphereop_alloc_file) ---- */
+
+#define OPFILE_FORMAT "shcap dense operator 1"
+static const char *const OPG = "/operator";
+
+/* The scene's values the operator depends on, besides p, q and the reference: not Ca
+ * (L is proportional to 1/Ca), not the wall nor Omega (measured in free space, without
+ * the background flow). */
+static const struct { const char *name; size_t off; } op_keys[] = {
+	{ "skalak_c", offsetof(struct shcap_scene, skalak_c) },
+	{ "lambda", offsetof(struct shcap_scene, lambda) },
+	{ "bending", offsetof(struct shcap_scene, kb) },
+	{ "spontaneous_curvature", offsetof(struct shcap_scene, c0) },
+};
+
+static double key_of(const struct shcap_scene *sc, int k)
+{
+	return *(const double *)((const char *)sc + op_keys[k].off);
+}
+
+/* Write op (dense) to path: a file of its own renamed onto path, so that runs sharing
+ * path may write it at the same time (they write the same operator). */
+static int write_operator(const shcap_sphereop *op, int q, const double *ref,
+                          const struct shcap_scene *sc, const char *path)
+{
+	const size_t n = shcap_denseop_size(op->dense), nc = shcap_sht_ncoef(op->p);
+	const size_t dref[2] = { 3, nc }, dop[3] = { 3, n, n };
+	char *tmp = malloc(strlen(path) + 32);
+	shcap_h5 *f = NULL;
+	int st;
+
+	if (!tmp)
+		return shcap_error(SHCAP_ENOMEM, "no memory for a file name");
+	snprintf(tmp, strlen(path) + 32, "%s.%ld", path, (long)getpid());
+	if (!(st = shcap_h5_create(tmp, &f)) && !(st = shcap_h5_mkgroup(f, OPG)) &&
+	    !(st = shcap_h5_set_string(f, OPG, "format", OPFILE_FORMAT)) &&
+	    !(st = shcap_h5_set_int(f, OPG, "degree", op->p, NULL)) &&
+	    !(st = shcap_h5_set_int(f, OPG, "fine_degree", q, NULL)) &&
+	    !(st = shcap_h5_set_int(f, OPG, "law", sc->law, NULL)) &&
+	    !(st = shcap_h5_set_double(f, OPG, "ca", sc->ca, "1")) &&
+	    !(st = shcap_h5_set_double(f, OPG, "max_rate", op->max_rate, "gamma_max")) &&
+	    !(st = shcap_h5_set_int(f, OPG, "evals", op->evals, NULL)))
+		for (int k = 0; k < (int)(sizeof op_keys / sizeof *op_keys) && !st; k++)
+			st = shcap_h5_set_double(f, OPG, op_keys[k].name, key_of(sc, k), NULL);
+	if (!st && !(st = shcap_h5_write_doubles(f, "/operator/reference", 2, dref, ref, "a")) &&
+	    !(st = shcap_h5_write_doubles(f, "/operator/LZT", 3, dop,
+	                                  shcap_denseop_data(op->dense), NULL)))
+		st = shcap_h5_commit(f), f = NULL;
+	shcap_h5_abort(f);
+	if (!st && rename(tmp, path))
+		st = shcap_error(SHCAP_EIO, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
+	if (st)
+		remove(tmp);
+	free(tmp);
+	return st;
+}
+
+/* The dense operator of path into op when it is that of p, q, ref and the scene (scaled
+ * to its Ca); SHCAP_EFORMAT naming what differs. */
+static int read_operator(shcap_sphereop *op, int q, const double *ref,
+                         const struct shcap_scene *sc, const char *path)
+{
+	const size_t nc = shcap_sht_ncoef(op->p), n = 3 * nc;
+	const size_t dref[2] = { 3, nc }, dop[3] = { 3, n, n };
+	shcap_h5 *f = NULL;
+	char *format = NULL;
+	double ca, rate, v, dmax = 0, rmax = 0, *buf = malloc((3 * nc + 3 * n * n) * sizeof *buf);
+	long p_f, q_f, law, evals;
+	int st;
+
+	if (!buf)
+		return shcap_error(SHCAP_ENOMEM, "no memory for the operator of %s", path);
+	if ((st = shcap_h5_open(path, &f)))
+		goto done;
+	if (shcap_h5_get_string(f, OPG, "format", &format) || strcmp(format, OPFILE_FORMAT)) {
+		st = shcap_error(SHCAP_EFORMAT, "%s: not an operator file of shcap-step --operator",
+		                 path);
+		goto done;
+	}
+	if ((st = shcap_h5_get_int(f, OPG, "degree", &p_f)) ||
+	    (st = shcap_h5_get_int(f, OPG, "fine_degree", &q_f)) ||
+	    (st = shcap_h5_get_int(f, OPG, "law", &law)) ||
+	    (st = shcap_h5_get_double(f, OPG, "ca", &ca)) ||
+	    (st = shcap_h5_get_double(f, OPG, "max_rate", &rate)) ||
+	    (st = shcap_h5_get_int(f, OPG, "evals", &evals)))
+		goto done;
+	if (p_f != op->p || q_f != q || law != sc->law || !(ca > 0)) {
+		st = shcap_error(SHCAP_EFORMAT, "%s: the operator of another mesh or law (degree %ld, "
+		                 "fine degree %ld, law %ld; this run: %d, %d, %d)", path, p_f, q_f,
+		                 law, op->p, q, sc->law);
+		goto done;
+	}
+	for (int k = 0; k < (int)(sizeof op_keys / sizeof *op_keys); k++) {
+		if ((st = shcap_h5_get_double(f, OPG, op_keys[k].name, &v)))
+			goto done;
+		if (v != key_of(sc, k)) {
+			st = shcap_error(SHCAP_EFORMAT, "%s: the operator of another scene (%s %.17g; "
+			                 "this run: %.17g)", path, op_keys[k].name, v, key_of(sc, k));
+			goto done;
+		}
+	}
+	if ((st = shcap_h5_read_doubles(f, "/operator/reference", 2, dref, buf)))
+		goto done;
+	/* the same shape, anywhere: L is measured in free space, where a translation (the
+	 * degree-0 coefficients) changes nothing but the rounding, as does the rounding of a
+	 * mesh built at another height (measured: 5e-16 of the size, heights 2 and 3) */
+	for (int k = 0; k < 3; k++)
+		for (size_t i = 1; i < nc; i++)
+			dmax = fmax(dmax, fabs(buf[k * nc + i] - ref[k * nc + i])),
+			rmax = fmax(rmax, fabs(ref[k * nc + i]));
+	if (!(dmax <= 1e-14 * rmax)) {
+		st = shcap_error(SHCAP_EFORMAT, "%s: the operator of another reference shape (its "
+		                 "coefficients differ by %.3g of their size)", path, dmax / rmax);
+		goto done;
+	}
+	if ((st = shcap_h5_read_doubles(f, "/operator/LZT", 3, dop, buf + 3 * nc)))
+		goto done;
+	if (!(op->dense = shcap_denseop_from(n, buf + 3 * nc, ca / sc->ca, rate, evals)))
+		st = SHCAP_ENOMEM;
+	else
+		op->max_rate = shcap_denseop_max_rate(op->dense);
+done:
+	if (st == SHCAP_EFORMAT && !strstr(shcap_errmsg(), path)) {
+		char why[400];
+		snprintf(why, sizeof why, "%s", shcap_errmsg());
+		st = shcap_error(SHCAP_EFORMAT, "%s: %s", path, why);
+	}
+	shcap_h5_close(f);
+	free(format);
+	free(buf);
+	return st;
+}
+
+shcap_sphereop *shcap_sphereop_alloc_file(int p, int q, const double *ref_coef,
+                                          const struct shcap_scene *scene, const char *path,
+                                          int *loaded)
+{
+	shcap_sphereop *op;
+	int st;
+
+	*loaded = 0;
+	if (!path || is_sphere(p, ref_coef))
+		return shcap_sphereop_alloc(p, q, ref_coef, scene);
+	if (access(path, F_OK)) { /* none yet: measured, and written for the next run */
+		if ((op = shcap_sphereop_alloc(p, q, ref_coef, scene)) &&
+		    write_operator(op, q, ref_coef, scene, path)) {
+			shcap_sphereop_free(op);
+			return NULL;
+		}
+		return op;
+	}
+	if (!(op = op_new(p)))
+		return NULL;
+	st = op->vsh ? measure_dense(op, q, ref_coef, NULL) : SHCAP_ENOMEM;
+	if (!st)
+		st = read_operator(op, q, ref_coef, scene, path);
+	if (st) {
+		shcap_sphereop_free(op);
+		return NULL;
+	}
+	*loaded = 1;
 	return op;
 }
 

@@ -21,6 +21,18 @@ typedef struct shcap_sphereop shcap_sphereop;
  * real Schur form (denseop.c). NULL with shcap_errmsg() on failure. */
 shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
                                      const struct shcap_scene *scene);
+/* The same, but the dense operator of a reference that is not a sphere kept in the
+ * file path (shcap-step --operator): read when path exists and holds the operator of
+ * the same p, q, reference shape (its coefficients to 1e-14 of their size, but for a
+ * translation: measured in free space, L does not depend on it), law, Skalak C, lambda, bending
+ * and spontaneous curvature, at any Ca (L is proportional to 1/Ca: scaled, exactly the
+ * stored operator at its own Ca), *loaded = 1; measured and written to path (a file of
+ * its own renamed onto it, so runs sharing path may write it together) when path does
+ * not exist, *loaded = 0. A file that holds another operator is refused: NULL with
+ * SHCAP_EFORMAT's message naming what differs. path NULL or a sphere reference: _alloc. */
+shcap_sphereop *shcap_sphereop_alloc_file(int p, int q, const double *ref_coef,
+                                          const struct shcap_scene *scene, const char *path,
+                                          int *loaded);
 void shcap_sphereop_free(shcap_sphereop *op);
 
 /* vec (3 x (p+1)^2) <- R (I - h L)^-1 R^T vec; R a rotation (row-major), NULL = identity. */

@@ -79,14 +79,15 @@ static int alloc_gsl(shcap_stepper *st)
 }
 
 /* The linearised operator (sphereop.h) of the capsule, its cost in the stats. */
-static int measure_operator(shcap_stepper *st)
+static int measure_operator(shcap_stepper *st, const char *op_path)
 {
 	shcap_capsule *cap = st->cap;
 	struct timespec t0, t1;
 
 	clock_gettime(CLOCK_MONOTONIC, &t0);
-	st->op = shcap_sphereop_alloc(st->p, shcap_capsule_fine_degree(cap),
-	                              shcap_capsule_reference(cap), shcap_capsule_scene(cap));
+	st->op = shcap_sphereop_alloc_file(st->p, shcap_capsule_fine_degree(cap),
+	                                   shcap_capsule_reference(cap), shcap_capsule_scene(cap),
+	                                   op_path, &st->stats.op_loaded);
 	clock_gettime(CLOCK_MONOTONIC, &t1);
 	if (!st->op)
 		return SHCAP_ENOMEM;
@@ -98,6 +99,13 @@ static int measure_operator(shcap_stepper *st)
 
 shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
                                    const struct shcap_stepper_limits *limits)
+{
+	return shcap_stepper_alloc_file(cap, method, tol, limits, NULL);
+}
+
+shcap_stepper *shcap_stepper_alloc_file(shcap_capsule *cap, int method, double tol,
+                                        const struct shcap_stepper_limits *limits,
+                                        const char *op_path)
 {
 	shcap_stepper *st;
 	int p = shcap_capsule_degree(cap), s;
@@ -127,7 +135,7 @@ shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
 	st->save = st->y2 + st->n, st->table = st->save + st->n;
 	if (method >= SHCAP_METHOD_IMEX2) {
 		st->order = 2 + method - SHCAP_METHOD_IMEX2;
-		s = measure_operator(st);
+		s = measure_operator(st, op_path);
 	} else {
 		s = alloc_gsl(st);
 	}
@@ -167,7 +175,7 @@ int shcap_stepper_set_error_sum(shcap_stepper *st, double *g)
 {
 	st->err_sum = g;
 	/* the explicit methods measure the operator that carries the sum */
-	return g && !st->op ? measure_operator(st) : 0;
+	return g && !st->op ? measure_operator(st, NULL) : 0;
 }
 
 /* g += a - b over the state, for an accepted step's error estimate. */

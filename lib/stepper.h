@@ -40,6 +40,7 @@ struct shcap_stepper_stats {
 	 * (not in rhs_evals), wall time and memory; 0 for the explicit methods */
 	long op_evals;
 	double op_seconds, op_bytes;
+	int op_loaded;     /* the operator was read from a file (_alloc_file), not measured */
 };
 
 /* struct shcap_stepper_limits: scene.h (the limits are part of /scene) */
@@ -51,6 +52,12 @@ typedef struct shcap_stepper shcap_stepper;
  * method measures its sphere operator here. NULL with shcap_errmsg() on failure. */
 shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
                                    const struct shcap_stepper_limits *limits);
+/* The same with the dense operator of a reference that is not a sphere kept in the file
+ * op_path (shcap_sphereop_alloc_file: read when it holds this capsule's, written when
+ * it does not exist, refused when it holds another); NULL op_path: _alloc. */
+shcap_stepper *shcap_stepper_alloc_file(shcap_capsule *cap, int method, double tol,
+                                        const struct shcap_stepper_limits *limits,
+                                        const char *op_path);
 void shcap_stepper_free(shcap_stepper *st);
 
 /* Integrate x (3 x (p+1)^2 coefficients) from *t to exactly t1, starting with step *h
