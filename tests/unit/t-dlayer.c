@@ -280,6 +280,46 @@ static void test_threads(void)
 	free(w[0]), free(w[1]), free(ndS), free(uc);
 }
 
+/* The store of n dS and the position at the rotated nodes (stokes.c): the applies after
+ * the first on one surface reuse it, a new _prepare renews it. On one handle, surface A
+ * and then B with two densities each: every result bit for bit a fresh handle's. */
+static void test_store(void)
+{
+	const double ha = 1.3, hb = 1.8;
+	struct surf A, B;
+	double *nA, *nB, *u1, *u2, *w = NULL, *want = NULL;
+	int same = 1;
+
+	surf_init(&A, 8, 16, shape_deformed, &ha);
+	surf_init(&B, 8, 16, shape_deformed, &hb);
+	nA = normal_area(&A), nB = normal_area(&B);
+	u1 = malloc(2 * 3 * A.ncp * sizeof *u1), u2 = u1 + 3 * A.ncp;
+	w = malloc(2 * 3 * A.npp * sizeof *w), want = w + 3 * A.npp;
+	density(&A, &point, u1);
+	density(&A, &linear, u2);
+	shcap_stokes *st = handle(&A, 1);
+	for (int k = 0; k < 2; k++) {
+		struct surf *S = k ? &B : &A;
+		const double *nS = k ? nB : nA;
+		shcap_stokes *fresh = handle(S, 1);
+		if (shcap_stokes_double_layer_prepare(st, S->xc, nS) ||
+		    shcap_stokes_double_layer_prepare(fresh, S->xc, nS))
+			ok(0, "prepare: %s", shcap_errmsg());
+		for (int j = 0; j < 2; j++) {
+			if (shcap_stokes_double_layer_apply(st, j ? u2 : u1, w) ||
+			    shcap_stokes_double_layer_apply(fresh, j ? u2 : u1, want))
+				ok(0, "double layer failed: %s", shcap_errmsg());
+			same = same && !memcmp(w, want, 3 * A.npp * sizeof *w);
+		}
+		shcap_stokes_free(fresh);
+	}
+	ok(same, "two surfaces on one handle, two densities each: a fresh handle's double "
+	   "layer to the last bit (the stored fields renewed at each _prepare)");
+	shcap_stokes_free(st);
+	surf_free(&A), surf_free(&B);
+	free(nA), free(nB), free(u1), free(w);
+}
+
 int main(void)
 {
 	test_rigid(8, 16, 0, 1, 1e-10);
@@ -289,5 +329,6 @@ int main(void)
 	test_convergence();
 	test_near_wall();
 	test_threads();
+	test_store();
 	return done_testing();
 }
