@@ -64,7 +64,11 @@ int shcap_stokes_set_image_degree(shcap_stokes *s, int degree);
  * the −u(x0) (subtract on, the default; _subtract(s, 0) integrates u itself, to compare);
  * image part by plain quadrature on the image grid the near-wall rule picks at _prepare.
  * The first _prepare allocates the double layer's tables (a handle used only for the
- * single layer never does). A single-layer call between _prepare and _apply needs a new
+ * single layer never does), among them the store of n dS and the position at the rotated
+ * nodes that the first _apply of a surface fills and the others reuse, summing and
+ * transforming the density alone (bit for bit what they would compute again):
+ * 4 x 6 x (2p+2) doubles for each rotated node of each latitude pair, 25 MB for
+ * targets of degree 13 and q = 24, 53 MB at q = 36, 70 MB at degree 17 and q = 32. A single-layer call between _prepare and _apply needs a new
  * _prepare. Returns as shcap_stokes_velocity. */
 int shcap_stokes_double_layer_prepare(shcap_stokes *s, const double *x_coef, const double *ndS);
 int shcap_stokes_double_layer_apply(shcap_stokes *s, const double *u_coef, double *w);
