@@ -15,8 +15,9 @@
 # quoted number matches a printed one that agrees with it to within one unit of its last
 # quoted digit (the text quotes rounded numbers).
 #
-# Cost. As written, the examples take about 9 minutes of CPU (550 s measured, one thread;
-# the README's red cell 270 s of it; p = 12 and 16). So that
+# Cost. As written, the examples take about 7 minutes of CPU (one thread; 550 s measured
+# before the dense operator's speed-up took the README's red cell from 270 s to 150 s;
+# p = 12 and 16). So that
 # make check stays fast, a degree `-p N` above SHCAP_EXAMPLE_P (default 6) is lowered to
 # it (and the block's shcap-step commands after it get the looser bounds
 # --max-volume-drift 0.1 --max-top-energy 0.01, which a red cell needs at p = 6):
