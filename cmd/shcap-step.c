@@ -1,8 +1,10 @@
 /* shcap-step: step a capsule through its scene and write its history (shcap-step(1)). */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -24,7 +26,7 @@
 static const char usage[] =
 	"usage: shcap-step [-hqV] [--ca CA] [--omega W] [--flow shear|none] [--no-wall]\n"
 	"                  [--law neo-hookean|skalak|tension] [--skalak-c C] [--lambda L]\n"
-	"                  [--bending KB [--spontaneous-curvature C0]]\n"
+	"                  [--bending KB [--spontaneous-curvature C0]] [--gravity GX,GY,GZ]\n"
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
 	"                  [--max-volume-drift E] [--max-top-energy E] [--estimate]\n"
@@ -51,6 +53,9 @@ static const char help[] =
 	"      --spontaneous-curvature=C0\n"
 	"                           spontaneous curvature, units 1/a, -100..100 (default 0;\n"
 	"                           a sphere of radius R is bending-free at C0 = 2/R)\n"
+	"      --gravity=GX,GY,GZ   density difference as a vector Bond number G = (rho_in -\n"
+	"                           rho_out) g a^2/Gs (/sigma for a drop), |G| <= 100; onto\n"
+	"                           the wall: 0,-B,0 (default 0,0,0: no settling)\n"
 	"      --t-end=T            final time (default 10 in steady shear)\n"
 	"      --periods=N          final time N 2 pi / W (default 5 when W > 0)\n"
 	"      --dt-out=DT          output interval (default T/40, or 0.1 in steady shear)\n"
@@ -74,7 +79,7 @@ static const char help[] =
 enum {
 	OPT_CA = 256, OPT_OMEGA, OPT_FLOW, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_LAMBDA,
 	OPT_T_END, OPT_PERIODS, OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME,
-	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE
+	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE, OPT_GRAVITY
 };
 
 static const struct option longopts[] = {
@@ -87,6 +92,7 @@ static const struct option longopts[] = {
 	{ "lambda", required_argument, NULL, OPT_LAMBDA },
 	{ "bending", required_argument, NULL, OPT_BENDING },
 	{ "spontaneous-curvature", required_argument, NULL, OPT_C0 },
+	{ "gravity", required_argument, NULL, OPT_GRAVITY },
 	{ "t-end", required_argument, NULL, OPT_T_END },
 	{ "periods", required_argument, NULL, OPT_PERIODS },
 	{ "dt-out", required_argument, NULL, OPT_DT_OUT },
@@ -187,6 +193,28 @@ static void scene_number(const char *name, double *out)
 	tool_parse_double(a->option, optarg, a->min, a->max, out);
 }
 
+/* --gravity GX,GY,GZ: three numbers separated by commas, each whole, of a length within
+ * /scene@gravity's range (scene.h). */
+static void parse_gravity(double *g)
+{
+	const struct shcap_scene_attr *a = shcap_scene_attr("gravity");
+	const char *s = optarg;
+	char *end;
+	double len;
+
+	for (int k = 0; k < 3; k++) {
+		errno = 0;
+		g[k] = strtod(s, &end);
+		if (end == s || errno == ERANGE || !isfinite(g[k]) || *end != (k < 2 ? ',' : 0))
+			tool_usage("--gravity: expected three finite numbers GX,GY,GZ, got '%s'",
+			           optarg);
+		s = end + 1;
+	}
+	len = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+	if (!(len <= a->max))
+		tool_usage("--gravity: |G| = %g is beyond %g, got '%s'", len, a->max, optarg);
+}
+
 static void parse(int argc, char **argv, struct options *o)
 {
 	struct shcap_run_params *p = &o->par;
@@ -202,6 +230,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_LAMBDA: scene_number("lambda", &p->scene.lambda); break;
 		case OPT_BENDING: scene_number("bending", &p->scene.kb); break;
 		case OPT_C0: scene_number("spontaneous_curvature", &p->scene.c0); break;
+		case OPT_GRAVITY: parse_gravity(p->scene.gravity); break;
 		case OPT_T_END: scene_number("t_end", &p->t_end); break;
 		case OPT_PERIODS: tool_parse_double("--periods", optarg, 1e-6, 1e6, &o->periods); break;
 		case OPT_DT_OUT: scene_number("dt_out", &p->dt_out); break;

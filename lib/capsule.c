@@ -52,6 +52,7 @@ struct shcap_capsule {
 	shcap_bie *bie;
 	double solve_tol;
 	double *ndS, *ndl, *b;
+	int gravity;      /* scene.gravity is not zero: the hydrostatic load (add_gravity) */
 	long evals;
 	char terms[96];   /* shcap_capsule_terms */
 };
@@ -59,11 +60,12 @@ struct shcap_capsule {
 /* The terms evaluated, for the record (/run@terms). */
 static void name_terms(shcap_capsule *c)
 {
-	snprintf(c->terms, sizeof c->terms, "single-layer%s%s %s%s",
+	snprintf(c->terms, sizeof c->terms, "single-layer%s%s %s%s%s",
 	         c->bie ? " double-layer" : "", c->scene.wall ? " blake-image" : "",
 	         c->scene.law == SHCAP_LAW_SKALAK ? "skalak" :
 	         c->scene.law == SHCAP_LAW_TENSION ? "tension" : "neo-hookean",
-	         c->scene.kb > 0 ? " helfrich" : ""); /* bending (bending.h) */
+	         c->scene.kb > 0 ? " helfrich" : "", /* bending (bending.h) */
+	         c->gravity ? " gravity" : "");
 }
 
 /* The rungs for fine degree q and targets of degree p + 1. */
@@ -113,12 +115,15 @@ shcap_capsule *shcap_capsule_alloc(int p, int q, const double *ref_coef,
 		return NULL;
 	}
 	if (!(scene->ca > 0) || !(scene->omega >= 0) || !isfinite(scene->omega) ||
-	    !(scene->kb >= 0)) { /* kb: bending */
+	    !(scene->kb >= 0) || /* kb: bending */
+	    !(fabs(scene->gravity[0]) + fabs(scene->gravity[1]) + fabs(scene->gravity[2]) <
+	      INFINITY)) {
 		free(c);
-		shcap_error(SHCAP_EINVAL, "Ca must be > 0, Omega finite and >= 0, KB >= 0");
+		shcap_error(SHCAP_EINVAL, "Ca must be > 0, Omega finite and >= 0, KB >= 0, G finite");
 		return NULL;
 	}
 	c->p = p, c->q = q, c->scene = *scene;
+	c->gravity = shcap_scene_has_gravity(scene);
 	c->quad_tol = SHCAP_CAPSULE_QUAD_TOL;
 	set_levels(c);
 	if (scene->lambda != 1 && alloc_contrast(c)) {
@@ -290,6 +295,43 @@ static const double *normal_on_level(shcap_capsule *c, int l)
 	return c->ndl;
 }
 
+/* The hydrostatic part of the traction jump, for a density difference (scene.gravity).
+ * In each fluid -grad p + mu lap u + rho g = 0, so the modified stress
+ * Sigma = sigma + rho (g.x) I (pressure p - rho g.x) is divergence-free on either side and
+ * the boundary integral equation holds for it as it does without gravity. Its jump,
+ *     (Sigma_out - Sigma_in).n = (sigma_out - sigma_in).n - (rho_in - rho_out)(g.x) n
+ *                              = -f_membrane - (rho_in - rho_out)(g.x) n,
+ * because the membrane's equilibrium is f_membrane + (sigma_out - sigma_in).n = 0 (f the
+ * load the membrane exerts on the fluid, n outward: green.h). The single layer takes
+ * minus the jump, so the load it integrates is
+ *     f = f_membrane + (G.(x - x0)) n,   G = (rho_in - rho_out) g a^2 / Gs,
+ * in units Gs/a with x in a: a denser capsule (G along g) pushes the fluid along g. Its
+ * total force is int (G.(x - x0)) n dS = int_V G dV = G V, the weight less the buoyancy
+ * (Archimedes), and its torque about the centre of mass is zero: a rigid sphere settles
+ * at G V / (6 pi mu a) = (2/9) G (units Gs/mu; (2/9) G / Ca a gamma_max in shear). Any
+ * constant x0 gives the same velocity (a uniform normal load on a closed surface drives
+ * no flow, with or without the wall); x0 is the mean of the parameter sphere's positions
+ * (the degree-0 coefficient), near the centre, so that a capsule far from the origin
+ * does not add a large uniform pressure that the quadrature would have to cancel. On
+ * the fine grid of the load, positions and normals from the membrane's last load. The
+ * term is per capsule: each body of a scene carries its own G. */
+static void add_gravity(shcap_capsule *c, const double *x_coef)
+{
+	const size_t nq = shcap_sht_npoints(c->sht_q), ncp = shcap_sht_ncoef(c->p);
+	const double *X = shcap_membrane_position(c->mem), *n = shcap_membrane_normal(c->mem);
+	const double *G = c->scene.gravity;
+	double x0[3];
+
+	for (int k = 0; k < 3; k++)
+		x0[k] = x_coef[k * ncp] * 0.5 / sqrt(M_PI); /* Y_00 = 1/(2 sqrt(pi)) */
+	for (size_t i = 0; i < nq; i++) {
+		double h = G[0] * (X[i] - x0[0]) + G[1] * (X[nq + i] - x0[1]) +
+		           G[2] * (X[2 * nq + i] - x0[2]);
+		for (int k = 0; k < 3; k++)
+			c->f[k * nq + i] += h * n[k * nq + i];
+	}
+}
+
 /* The viscosity contrast: solve u − κ A u = 2/(1+λ) (u_sl + g y e_x) (bie.h) with the
  * single layer u_sl = c->u at the nodes of degree p+1, into ut (3 x ncoef(p+1)). */
 static int solve_contrast(shcap_capsule *c, int l, double g, double *ut)
@@ -323,6 +365,8 @@ static int membrane_velocity(shcap_capsule *c, double g, const double *x_coef, d
 		st = shcap_bending_add_load(c->bend, x_coef, c->f);
 	if (st)
 		return st;
+	if (c->gravity) /* a density difference: the hydrostatic jump (add_gravity) */
+		add_gravity(c, x_coef);
 	for (int k = 0; k < 3; k++)
 		for (i = 0; i < nq; i++)
 			c->f[k * nq + i] *= c->dS[i];
@@ -475,6 +519,19 @@ double shcap_capsule_top_energy(int p, const double *x_coef)
 				top += e;
 		}
 	return all > 0 ? top / all : 0;
+}
+
+void shcap_capsule_load_force(const shcap_capsule *c, double force[3])
+{
+	const size_t nq = shcap_sht_npoints(c->sht_q);
+	const int nlon = shcap_sht_nlon(c->sht_q);
+
+	force[0] = force[1] = force[2] = 0;
+	if (!c->evals)
+		return;
+	for (size_t i = 0; i < nq; i++) /* c->f holds f dS/dOmega on the fine grid */
+		for (int k = 0; k < 3; k++)
+			force[k] += shcap_sht_area_weight(c->sht_q, (int)(i / nlon)) * c->f[k * nq + i];
 }
 
 int shcap_capsule_degree(const shcap_capsule *c) { return c->p; }

@@ -4,6 +4,8 @@
  * u_inf = gamma(t) y e_x with gamma(t) = cos(Omega t) (1 in steady shear), G the free-space
  * Stokeslet or Blake's wall tensor; with a viscosity ratio lambda != 1 the equation of
  * the second kind of bie.h, whose double layer the scene's lambda = 1 never computes.
+ * With a density difference (scene.gravity = G) the load f gains the hydrostatic jump
+ * (G.x) n (derived in capsule.c), which makes the capsule settle.
  * Units: length a, time 1/gamma_max, tension Gs. */
 #ifndef SHCAP_CAPSULE_H
 #define SHCAP_CAPSULE_H
@@ -66,9 +68,17 @@ double shcap_capsule_top_energy(int p, const double *x_coef);
 /* The terms of the right-hand side this capsule evaluates, space-separated, in the order
  * of the boundary integral: "single-layer", "double-layer" with lambda != 1, "blake-image"
  * with a wall, then the membrane law ("neo-hookean", "skalak", "tension"), then "helfrich"
- * with bending (scene.kb > 0). What a scene does not switch on is not named (nor
- * allocated, nor evaluated). */
+ * with bending (scene.kb > 0), then "gravity" with a density difference (scene.gravity
+ * not zero). What a scene does not switch on is not named (nor allocated, nor
+ * evaluated). */
 const char *shcap_capsule_terms(const shcap_capsule *c);
+
+/* The total force int f dS of the load of the last evaluation (units Gs a), f the
+ * membrane's load plus, with a density difference G (scene.gravity), the hydrostatic
+ * part of the traction jump (G.x) n (capsule.c), whose force is G V: the membrane's is
+ * zero for any shape, so this is the buoyancy G V up to quadrature. Zero before the
+ * first evaluation. */
+void shcap_capsule_load_force(const shcap_capsule *c, double force[3]);
 
 int shcap_capsule_degree(const shcap_capsule *c);
 int shcap_capsule_fine_degree(const shcap_capsule *c);

@@ -784,6 +784,32 @@ int shcap_h5_set_string(shcap_h5 *f, const char *obj, const char *name, const ch
 	return st;
 }
 
+int shcap_h5_set_vector(shcap_h5 *f, const char *obj, const char *name, size_t n,
+                        const double *v, const char *units)
+{
+	hsize_t dim = n;
+	hid_t id = -1, sp = -1, a = -1;
+	htri_t e;
+	int st;
+
+	if ((st = writable(f)) || (st = open_obj(f, obj, ANY, &id)))
+		return st;
+	if ((e = H5Aexists(id, name)) < 0 || (e > 0 && H5Adelete(id, name) < 0))
+		st = shcap_h5_error(SHCAP_EIO, "cannot replace attribute %s of %s", name, obj);
+	else if ((sp = H5Screate_simple(1, &dim, NULL)) < 0 ||
+	         (a = H5Acreate2(id, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	         H5Awrite(a, H5T_NATIVE_DOUBLE, v) < 0)
+		st = shcap_h5_error(SHCAP_EIO, "cannot write attribute %s of %s", name, obj);
+	if (a >= 0)
+		H5Aclose(a);
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (!st)
+		st = attr_write_units(id, obj, name, units);
+	H5Oclose(id);
+	return st;
+}
+
 int shcap_h5_has_attr(shcap_h5 *f, const char *obj, const char *name)
 {
 	hid_t id = -1;
@@ -1058,6 +1084,42 @@ int shcap_h5_get_int(shcap_h5 *f, const char *obj, const char *name, long *v)
 
 	if (!(st = attr_value(f, obj, name, &oid, &a)) && !(st = read_number(&a, &x)))
 		st = number_long(&a, &x, v);
+	value_close(&a);
+	if (oid >= 0)
+		H5Oclose(oid);
+	return st;
+}
+
+int shcap_h5_get_vector(shcap_h5 *f, const char *obj, const char *name, size_t n,
+                        double *v)
+{
+	struct value a;
+	hid_t oid = -1, sp = -1, ft = -1;
+	hssize_t np;
+	H5T_class_t cls;
+	int st;
+
+	if ((st = attr_value(f, obj, name, &oid, &a)))
+		goto done;
+	sp = H5Aget_space(a.id);
+	np = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+	ft = H5Aget_type(a.id);
+	cls = ft >= 0 ? H5Tget_class(ft) : H5T_NO_CLASS;
+	if (np < 0 || ft < 0)
+		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", a.what);
+	else if (np != (hssize_t)n)
+		st = shcap_error(SHCAP_EFORMAT, "%s holds %lld values, not %zu", a.what,
+		                 (long long)np, n);
+	else if (cls != H5T_FLOAT && (cls != H5T_INTEGER || H5Tget_precision(ft) > 64))
+		st = shcap_error(SHCAP_EFORMAT, "%s is not an array of numbers", a.what);
+	/* HDF5 converts integers and floats of any size and order to doubles */
+	else if (H5Aread(a.id, H5T_NATIVE_DOUBLE, v) < 0)
+		st = shcap_h5_error(SHCAP_EFORMAT, "cannot read %s", a.what);
+done:
+	if (ft >= 0)
+		H5Tclose(ft);
+	if (sp >= 0)
+		H5Sclose(sp);
 	value_close(&a);
 	if (oid >= 0)
 		H5Oclose(oid);

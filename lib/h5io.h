@@ -114,6 +114,14 @@ int shcap_h5_get_int(shcap_h5 *f, const char *obj, const char *name, long *v);
 int shcap_h5_get_string(shcap_h5 *f, const char *obj, const char *name, char **s);
 /* The string held by dataset path (one element, any encoding as above); *s malloc'ed. */
 int shcap_h5_read_string(shcap_h5 *f, const char *path, char **s);
+/* A vector attribute: n doubles, a one-dimensional array of n (NAME_units as above).
+ * Getting takes n numbers of any integer or floating type, in an array of any shape
+ * with n elements; SHCAP_EFORMAT when it is missing, has another count or is not
+ * numeric. */
+int shcap_h5_set_vector(shcap_h5 *f, const char *obj, const char *name, size_t n,
+                        const double *v, const char *units);
+int shcap_h5_get_vector(shcap_h5 *f, const char *obj, const char *name, size_t n,
+                        double *v);
 /* 1 when object obj has attribute name, 0 otherwise. */
 int shcap_h5_has_attr(shcap_h5 *f, const char *obj, const char *name);
 

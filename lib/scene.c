@@ -38,7 +38,12 @@ const char *shcap_scene_units(const struct shcap_scene *scene, const char *units
 	return units;
 }
 
-enum kind { REAL, FLAG, LAW, FLOW, METHOD };
+int shcap_scene_has_gravity(const struct shcap_scene *scene)
+{
+	return scene->gravity[0] != 0 || scene->gravity[1] != 0 || scene->gravity[2] != 0;
+}
+
+enum kind { REAL, FLAG, LAW, FLOW, METHOD, VEC3 };
 
 struct row {
 	struct shcap_scene_attr a;
@@ -67,6 +72,9 @@ static const struct row rows[] = {
 	{ { "bending", "--bending", "Gs*a^2", 0, 1e3, 0 }, REAL, AT(scene.kb), 0 },
 	{ { "spontaneous_curvature", "--spontaneous-curvature", "1/a", -100, 100, 0 }, REAL,
 	  AT(scene.c0), 0 },
+	/* files before the density difference were neutrally buoyant: G = (0, 0, 0) */
+	{ { "gravity", "--gravity", "1", 0, SHCAP_SCENE_GRAVITY_MAX, 0 }, VEC3,
+	  AT(scene.gravity), 0 },
 	{ { "height", NULL, "a", 0, 1e6, REQUIRED }, REAL, AT(height), 0 },
 	{ { "t_end", "--t-end", "1/gamma_max", 1e-9, SHCAP_SCENE_T_END_MAX, REQUIRED }, REAL,
 	  AT(t_end), 1 },
@@ -146,6 +154,17 @@ static int check_row(const struct shcap_run_params *par, const struct row *r)
 			                   r->a.name, *int_at(par, r), r->a.name);
 		return 0;
 	}
+	if (r->kind == VEC3) {
+		const double *g = real_at(par, r);
+		v = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+		/* a nan component makes the length nan, refused below; so does an infinite one */
+		if (!(v >= r->a.min && v <= r->a.max))
+			return shcap_error(SHCAP_EINVAL, "/scene@%s = (%g, %g, %g): its length %g is "
+			                   "outside [%g, %g]%s%s%s", r->a.name, g[0], g[1], g[2], v,
+			                   r->a.min, r->a.max, *opt ? " (shcap-step " : "", opt,
+			                   *opt ? ")" : "");
+		return 0;
+	}
 	v = r->kind == FLAG ? *int_at(par, r) : *real_at(par, r);
 	/* !(v >= min) also refuses nan */
 	if (!(v >= r->a.min && v <= r->a.max))
@@ -182,6 +201,8 @@ static int write_row(shcap_h5 *f, const struct shcap_run_params *par, const stru
 	case REAL: return shcap_h5_set_double(f, g, r->a.name, *real_at(par, r),
 	                                      shcap_scene_units(&par->scene, r->a.units));
 	case FLAG: return shcap_h5_set_int(f, g, r->a.name, *int_at(par, r), NULL);
+	case VEC3: return shcap_h5_set_vector(f, g, r->a.name, 3, real_at(par, r),
+	                                      shcap_scene_units(&par->scene, r->a.units));
 	default:   break;
 	}
 	if (!name_of(par, r))
@@ -236,6 +257,9 @@ static int read_row(shcap_h5 *f, struct shcap_run_params *par, const struct row 
 	if (!isnan(r->a.absent) && !shcap_h5_has_attr(f, "/scene", r->a.name)) {
 		if (r->kind == REAL)
 			*real_at(par, r) = r->a.absent;
+		else if (r->kind == VEC3)
+			for (int k = 0; k < 3; k++)
+				real_at(par, r)[k] = r->a.absent;
 		else
 			*int_at(par, r) = (int)r->a.absent;
 		return 0;
@@ -243,6 +267,8 @@ static int read_row(shcap_h5 *f, struct shcap_run_params *par, const struct row 
 	switch (r->kind) {
 	case REAL:
 		return shcap_h5_get_double(f, "/scene", r->a.name, real_at(par, r));
+	case VEC3:
+		return shcap_h5_get_vector(f, "/scene", r->a.name, 3, real_at(par, r));
 	case FLAG:
 		if ((st = shcap_h5_get_int(f, "/scene", r->a.name, &v)))
 			return st;
@@ -276,6 +302,9 @@ static void describe(const struct shcap_run_params *par, const struct row *r, ch
 {
 	if (r->kind == REAL)
 		snprintf(buf, len, "%.15g", *real_at(par, r));
+	else if (r->kind == VEC3)
+		snprintf(buf, len, "%.15g,%.15g,%.15g", real_at(par, r)[0], real_at(par, r)[1],
+		         real_at(par, r)[2]);
 	else if (r->kind == FLAG)
 		snprintf(buf, len, "%d", *int_at(par, r));
 	else
@@ -284,13 +313,16 @@ static void describe(const struct shcap_run_params *par, const struct row *r, ch
 
 int shcap_scene_compare(const struct shcap_run_params *a, const struct shcap_run_params *b)
 {
-	char msg[1024], va[64], vb[64];
+	char msg[1024], va[80], vb[80];
 	size_t k = 0;
 
 	for (int i = 0; i < NROWS; i++) {
 		const struct row *r = &rows[i];
 		int same = r->kind == REAL ? *real_at(a, r) == *real_at(b, r)
-		                           : *int_at(a, r) == *int_at(b, r);
+		           : r->kind == VEC3 ? real_at(a, r)[0] == real_at(b, r)[0] &&
+		                                 real_at(a, r)[1] == real_at(b, r)[1] &&
+		                                 real_at(a, r)[2] == real_at(b, r)[2]
+		           : *int_at(a, r) == *int_at(b, r);
 		if (same || r->may_differ || k >= sizeof msg)
 			continue;
 		describe(b, r, vb, sizeof vb);

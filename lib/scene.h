@@ -27,7 +27,18 @@ struct shcap_scene {
 	double lambda;   /* viscosity ratio inside / outside (1: no double layer) */
 	double kb;       /* Helfrich bending modulus KB, units Gs a^2 (0: no bending term) */
 	double c0;       /* spontaneous curvature C0, units 1/a (bending.h) */
+	/* Density difference as a vector Bond number G = (rho_in - rho_out) g a^2 / Gs
+	 * (/ sigma for a drop), direction included; |G| <= SHCAP_SCENE_GRAVITY_MAX. Zero:
+	 * no hydrostatic term (capsule.h). */
+	double gravity[3];
 };
+
+/* The largest |G| of /scene@gravity (shcap-step --gravity). A red cell in plasma has
+ * |G| ~ 1e-3; at |G| = 100 a capsule settles at (2/9) 100 / Ca a gamma_max and is
+ * flattened against the wall long before. */
+#define SHCAP_SCENE_GRAVITY_MAX 100
+/* 1 when the scene has a density difference (a component of gravity nonzero). */
+int shcap_scene_has_gravity(const struct shcap_scene *scene);
 
 /* Background shear rate gamma(t) / gamma_max (0 without flow). */
 double shcap_scene_shear(const struct shcap_scene *scene, double t);
@@ -63,7 +74,8 @@ struct shcap_run_params {
 #define SHCAP_SCENE_OUTPUTS_MAX 1e6
 
 /* One attribute of /scene. Numbers (reals, and the integer flag wall) must lie in
- * [min, max]; names (law, method) are one of the choices. */
+ * [min, max]; names (law, method) are one of the choices; a vector (gravity: 3 reals)
+ * must have a finite length in [min, max]. */
 struct shcap_scene_attr {
 	const char *name;    /* attribute of /scene */
 	const char *option;  /* the shcap-step option that sets it ("--ca"), or NULL */

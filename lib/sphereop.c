@@ -175,6 +175,10 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 	op->tmp = op->c + ncP;
 	op->vsh = shcap_vsh_alloc(p);
 	free_space.wall = 0;
+	/* the operator of the membrane and the fluid: a density difference moves the
+	 * reference sphere rigidly (the responses divide by eps the velocity of a
+	 * perturbation, which must vanish at eps = 0) and is left to the explicit part */
+	free_space.gravity[0] = free_space.gravity[1] = free_space.gravity[2] = 0;
 	cap = op->vsh ? shcap_capsule_alloc(p, q, ref_coef, &free_space) : NULL;
 	/* a viscosity contrast's integral equation solved close to round-off (its floor is
 	 * about 2e-13 of the right-hand side): the responses are differences of velocities
