@@ -32,6 +32,8 @@
  *      (rotation enters the translation at O((a/h)^8)), which sets the tolerance.
  *   7. Off costs nothing: G = 0 names no term and gives the velocity of a scene without
  *      it bit for bit; the implicit methods' sphere operator is that of G = 0.
+ *   8. /scene@gravity: |G| up to 100 passes, beyond it or NaN is refused; it reads back
+ *      exactly, and a --resume with another G is refused naming it.
  * TAP on stdout. */
 #include <math.h>
 #include <stdio.h>
@@ -42,6 +44,8 @@
 #include "membrane.h"
 #include "mesh.h"
 #include "moments.h"
+#include "scene.h"
+#include "scratch.h"
 #include "sphereop.h"
 #include "status.h"
 #include "stepper.h"
@@ -341,8 +345,46 @@ static void off(void)
 	free(x);
 }
 
+static void scene_attr(void)
+{
+	struct shcap_run_params p, q;
+	char *path = scratch_name("t-gravity", "scene");
+	shcap_h5 *f = NULL;
+	int st;
+
+	shcap_scene_defaults(&p);
+	p.scene.ca = 0.15, p.height = 2, p.t_end = 1, p.dt_out = 0.1;
+	p.scene.gravity[0] = 60, p.scene.gravity[1] = -80; /* |G| = 100 */
+	st = shcap_scene_check(&p);
+	p.scene.gravity[2] = 1;
+	ok(!st && shcap_scene_check(&p) == SHCAP_EINVAL && strstr(shcap_errmsg(), "gravity"),
+	   "|G| = 100 passes, |G| = 100.005 is refused naming gravity ('%s')", shcap_errmsg());
+	p.scene.gravity[2] = NAN;
+	ok(shcap_scene_check(&p) == SHCAP_EINVAL, "a NaN component of G is refused");
+	p.scene.gravity[0] = 0.1, p.scene.gravity[1] = -1.0 / 3, p.scene.gravity[2] = 1e-300;
+	st = path ? shcap_h5_create(path, &f) : SHCAP_ENOMEM;
+	if (!st && !(st = shcap_scene_write(f, &p)))
+		st = shcap_h5_commit(f);
+	else
+		shcap_h5_abort(f);
+	if (!st && !(st = shcap_h5_open(path, &f))) {
+		st = shcap_scene_read(f, &q);
+		shcap_h5_close(f);
+	}
+	ok(!st && !memcmp(q.scene.gravity, p.scene.gravity, sizeof p.scene.gravity) &&
+	   shcap_scene_compare(&p, &q) == 0, "/scene@gravity reads back bit for bit (%s)",
+	   st ? shcap_errmsg() : "ok");
+	q.scene.gravity[1] = -0.3;
+	ok(shcap_scene_compare(&p, &q) == SHCAP_EINVAL && strstr(shcap_errmsg(), "gravity"),
+	   "another G on --resume is refused: '%s'", shcap_errmsg());
+	if (path)
+		remove(path);
+	free(path);
+}
+
 int main(void)
 {
+	scene_attr();
 	hadamard_rybczynski();
 	stokes_capsule();
 	balance_everywhere();
