@@ -101,7 +101,7 @@ $(RESULTS)/balance.tsv: $(RESULTS)/hover.tsv $(HERE)/analyse.awk
 figures: $(RESULTS)/hover.png
 $(RESULTS)/hover.png: $(RESULTS)/hover.tsv $(RESULTS)/balance.tsv $(HERE)/hover.gp \
   $(wildcard $(LONG:%=$(OUT)/tsv/%.tsv)) | check-gnuplot
-	@$(GNUPLOT) -e "in='$<'; bal='$(RESULTS)/balance.tsv'; out='$@'; style='$(GPDIR)/shcap.gp'; \
+	@$(GNUPLOT) -e "tsv='$<'; bal='$(RESULTS)/balance.tsv'; out='$@'; style='$(GPDIR)/shcap.gp'; \
 	  long='$(wildcard $(LONG:%=$(OUT)/tsv/%.tsv))'" $(HERE)/hover.gp
 	@echo "wrote $@"
 
