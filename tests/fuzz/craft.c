@@ -147,7 +147,9 @@ static int attr(const char *kind, const char *in, const char *out, const char *o
  *              (h5py: attrs[name] = [value])
  *   int-float  integers as 64-bit floats (h5py: attrs['degree'] = 8.0)
  *   bool       integers 0 and 1 as h5py's bool (an enum of int8 FALSE, TRUE)
- *   narrow     integers as big-endian int32, doubles as big-endian float64 */
+ *   narrow     integers as big-endian int32, doubles as big-endian float64
+ * A vector of doubles (/scene@gravity) stays an array of its length, big-endian with
+ * narrow. */
 
 enum { MAXATTR = 64, MAXOBJ = 4096 };
 
@@ -273,6 +275,40 @@ static int encode_number(const char *enc, struct plain *p, hid_t *ft, hid_t *mt,
 	return *ft < 0 || *mt < 0 ? -1 : 0;
 }
 
+/* A vector attribute of n > 1 doubles: rewritten as an array of n, big-endian with
+ * narrow, little-endian otherwise (the other encodings concern scalars). */
+static int encode_vector(hid_t o, const char *name, hssize_t n, const char *enc)
+{
+	hsize_t dim = (hsize_t)n;
+	hid_t a = H5Aopen(o, name, H5P_DEFAULT), sp = -1;
+	double *v = malloc((size_t)n * sizeof *v);
+	int bad = a < 0 || !v || H5Aread(a, H5T_NATIVE_DOUBLE, v) < 0;
+
+	if (a >= 0)
+		H5Aclose(a);
+	bad = bad || H5Adelete(o, name) < 0 || (sp = H5Screate_simple(1, &dim, NULL)) < 0 ||
+	      (a = H5Acreate2(o, name, strcmp(enc, "narrow") ? H5T_IEEE_F64LE : H5T_IEEE_F64BE,
+	                      sp, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	      H5Awrite(a, H5T_NATIVE_DOUBLE, v) < 0 || H5Aclose(a) < 0;
+	if (sp >= 0)
+		H5Sclose(sp);
+	free(v);
+	return bad ? -1 : 0;
+}
+
+/* The number of elements of attribute name of o, -1 if it cannot be read. */
+static hssize_t attr_npoints(hid_t o, const char *name)
+{
+	hid_t a = H5Aopen(o, name, H5P_DEFAULT), sp = a >= 0 ? H5Aget_space(a) : -1;
+	hssize_t n = sp >= 0 ? H5Sget_simple_extent_npoints(sp) : -1;
+
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (a >= 0)
+		H5Aclose(a);
+	return n;
+}
+
 /* Rewrite attribute name of object o in encoding enc. */
 static int encode_attr(hid_t o, const char *name, const char *enc)
 {
@@ -281,8 +317,14 @@ static int encode_attr(hid_t o, const char *name, const char *enc)
 	struct plain p = { 0 };
 	const void *buf = NULL;
 	char *padded = NULL;
+	hssize_t np = attr_npoints(o, name);
 	int bad;
 
+	if (np > 1) {
+		if (a >= 0)
+			H5Aclose(a);
+		return encode_vector(o, name, np, enc);
+	}
 	bad = a < 0 || read_plain(a, &p) < 0;
 	if (a >= 0)
 		H5Aclose(a);

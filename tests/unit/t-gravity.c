@@ -384,12 +384,14 @@ static void scene_attr(void)
 
 int main(void)
 {
+	/* line by line: a run that a broken operator slows down still shows what failed */
+	setvbuf(stdout, NULL, _IOLBF, 0);
 	scene_attr();
+	off(); /* before the runs, whose implicit steps use that operator */
 	hadamard_rybczynski();
 	stokes_capsule();
 	balance_everywhere();
 	wall_normal();
 	wall_parallel();
-	off();
 	return done_testing();
 }
