@@ -34,7 +34,8 @@ struct shcap_run_params {
 #define SHCAP_PARAMS_OUTPUTS_MAX 1e6
 
 /* One attribute of /scene. Numbers (reals, and the integer flag wall) must lie in
- * [min, max]; names (law, method) are one of the choices. */
+ * [min, max]; names (law, method) are one of the choices; a vector (gravity: 3 reals)
+ * must have a finite length in [min, max]. */
 struct shcap_params_attr {
 	const char *name;    /* attribute of /scene */
 	const char *option;  /* the shcap-step option that sets it ("--ca"), or NULL */

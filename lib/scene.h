@@ -23,7 +23,18 @@ struct shcap_scene {
 	double lambda;   /* viscosity ratio inside / outside (1: no double layer) */
 	double kb;       /* Helfrich bending modulus KB, units Gs a^2 (0: no bending term) */
 	double c0;       /* spontaneous curvature C0, units 1/a (bending.h) */
+	/* Density difference as a vector Bond number G = (rho_in - rho_out) g a^2 / Gs
+	 * (/ sigma for a drop), direction included; |G| <= SHCAP_SCENE_GRAVITY_MAX. Zero:
+	 * no hydrostatic term (capsule.h). */
+	double gravity[3];
 };
+
+/* The largest |G| of /scene@gravity (shcap-step --gravity). A red cell in plasma has
+ * |G| ~ 1e-3; at |G| = 100 a capsule settles at (2/9) 100 / Ca a gamma_max and is
+ * flattened against the wall long before. */
+#define SHCAP_SCENE_GRAVITY_MAX 100
+/* 1 when the scene has a density difference (a component of gravity nonzero). */
+int shcap_scene_has_gravity(const struct shcap_scene *scene);
 
 /* Background shear rate gamma(t) / gamma_max (0 without flow). */
 double shcap_scene_shear(const struct shcap_scene *scene, double t);
