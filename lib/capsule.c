@@ -251,7 +251,11 @@ static int choose_level(const shcap_capsule *c, const double *x_coef)
 }
 
 /* f dS (c->f, grid q) onto the grid of the rung chosen for it, in c->fl; x_coef the
- * position of that load. */
+ * position of that load. With bending the load goes on filtered to degree p, the
+ * surface's own (capsule.h): its coefficients above p are zeroed after the rung is
+ * chosen from the whole of them (the tail of the unfiltered load measures how hard the
+ * shape is to integrate on: the filtered one has none, and on the red cell the lowest
+ * rung it would pick puts 50 times more flux through the surface, measured). */
 static const double *load_on_level(shcap_capsule *c, const double *x_coef, int *level)
 {
 	const size_t nq = shcap_sht_npoints(c->sht_q), ncq = shcap_sht_ncoef(c->q);
@@ -261,6 +265,16 @@ static const double *load_on_level(shcap_capsule *c, const double *x_coef, int *
 		shcap_sht_analyse(c->sht_q, c->f + k * nq, c->fc + k * ncq);
 	*level = l = choose_level(c, x_coef);
 	d = c->qdeg[l];
+	if (c->bend) { /* bending: the load filtered to degree p (capsule.h), rung chosen above */
+		const size_t keep = shcap_sht_ncoef(c->p);
+		for (int k = 0; k < 3; k++)
+			memset(c->fc + k * ncq + keep, 0, (ncq - keep) * sizeof *c->fc);
+		if (d == c->q) {
+			for (int k = 0; k < 3; k++)
+				shcap_sht_synthesise(c->sht_q, c->fc + k * ncq, c->fl + k * nq);
+			return c->fl;
+		}
+	}
 	if (d == c->q)
 		return c->f;
 	for (int k = 0; k < 3; k++) {
