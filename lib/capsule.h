@@ -43,6 +43,19 @@ int shcap_capsule_set_quad_tol(shcap_capsule *c, double tol);
  * far; returns how many there are. degree and evals hold 4 entries. */
 int shcap_capsule_quad_levels(const shcap_capsule *c, int *degree, long *evals);
 
+/* With bending (scene.kb > 0) the load f dS (the membrane's plus the Helfrich load,
+ * bending.h) goes on to the single layer filtered to degree p, the surface's own: the
+ * bending load of a curved shape holds much of itself above p (on the red cell at
+ * p = 12 its f dS falls only from 0.58 at degree 11 to 0.1-0.2 at 13-19, 3e-3 at 37,
+ * and the elastic load that balances it carries the same tail), which the degree-p
+ * surface cannot move and which the single layer's quadrature and the velocity's grid
+ * of degree p + 1 aliased into a net flux through the surface: the exact single layer
+ * has none. Measured at p = 12 (t-bending-flux, t0352): the red cell's velocity 8.9e-2
+ * off a fine evaluation's before, 7.8e-3 after; its volume drift over a period of the
+ * paper's scene at Ca 0.01 4.4e-2 before, 9e-5 after. The load's dipole (stresslet,
+ * moments.h) integrates f dS against degree-p positions, so the filter leaves it as it
+ * is. Without bending nothing is filtered. */
+
 /* dx/dt at time t: u_coef (3 x (p+1)^2) from the position x_coef (3 x (p+1)^2).
  * Returns 0, or SHCAP_ENUMERIC when the surface degenerates or a value is not finite. */
 int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, double *u_coef);

@@ -2,7 +2,13 @@
  * p = 8, 12, 16, 24 with q = 2p, beside the neo-Hookean membrane load of the same shape
  * and the whole elastic right-hand side of an unbounded capsule with and without bending
  * (shcap_capsule_elastic_velocity), on a sphere stretched by 10 % along x plus a small
- * random perturbation. Single thread; timings only, no assertions. */
+ * random perturbation. Then what bending costs a run (issue 24 asks for at most 1.5x):
+ * the red cell (shcap-mesh --shape rbc --reference initial, H 2) at p = 12 in the
+ * paper's scene (Omega 5/3, neo-Hookean), one period, imex4 at tol 1e-5 with the 40
+ * outputs of shcap-step, with KB = 0.01 and without bending, at Ca 0.01 and 0.15: CPU
+ * seconds (the dense operator's start-up included), steps, evaluations, the volume
+ * drift, and the ratio of the two runs' CPU time measured in this one process.
+ * Single thread; timings only, no assertions. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,7 +17,10 @@
 #include "bending.h"
 #include "capsule.h"
 #include "membrane.h"
+#include "mesh.h"
+#include "run.h"
 #include "sht.h"
+#include "stepper.h"
 #include "status.h"
 #include "bench.h"
 
@@ -77,6 +86,52 @@ static double time_one(int kind, int p, int q, const double *ref, const double *
 	return ms;
 }
 
+/* One period of the red cell of degree p at Ca with bending kb: prints its row, returns
+ * its CPU seconds (NAN when it fails). */
+static double rbc_run(int p, double ca, double kb)
+{
+	struct shcap_mesh_spec spec;
+	struct shcap_scene sc = { .ca = ca, .omega = 5.0 / 3, .wall = 1,
+	                          .law = SHCAP_LAW_NEOHOOKEAN, .skalak_c = 1, .lambda = 1,
+	                          .kb = kb };
+	struct shcap_stepper_limits limits = { .max_volume_drift = 1e-2, .max_top_energy = 1e-3,
+	                                       .min_step = 1e-9 };
+	shcap_mesh *m = NULL;
+	shcap_capsule *cap = NULL;
+	shcap_stepper *st = NULL;
+	double T = 2 * M_PI / sc.omega, t = 0, h = 0, *x = NULL, cpu = NAN;
+	double c0 = bench_clock(CLOCK_PROCESS_CPUTIME_ID);
+	int r;
+
+	shcap_mesh_spec_default(&spec);
+	spec.p = p, spec.height = 2, spec.shape = SHCAP_MESH_RBC;
+	spec.reference = SHCAP_MESH_REF_INITIAL;
+	r = shcap_mesh_build(&spec, &m) || !(cap = shcap_capsule_alloc(p, m->q, m->ref, &sc)) ||
+	    !(x = malloc(3 * m->ncoef * sizeof *x));
+	if (!r) {
+		for (size_t i = 0; i < 3 * m->ncoef; i++)
+			x[i] = m->x0[i];
+		r = !(st = shcap_stepper_alloc(cap, SHCAP_METHOD_IMEX4, 1e-5, &limits));
+	}
+	for (int k = 1; k <= 40 && !r; k++) /* outputs every T/40 as shcap-step does */
+		r = shcap_stepper_advance(st, &t, k * T / 40, x, &h, NULL);
+	const struct shcap_stepper_stats *S = st ? shcap_stepper_stats(st) : NULL;
+	if (r)
+		fprintf(stderr, "bench-bending: red cell p %d Ca %g KB %g: %s\n", p, ca, kb,
+		        shcap_errmsg());
+	else
+		cpu = bench_clock(CLOCK_PROCESS_CPUTIME_ID) - c0;
+	printf("%4d %6g %6g %8.2f %6ld %7ld %10.2e%s\n", p, ca, kb, cpu, S ? S->steps : 0,
+	       S ? S->rhs_evals + S->op_evals : 0,
+	       S ? S->volume / S->volume0 - 1 : 0, r ? " stopped" : "");
+	fflush(stdout);
+	shcap_stepper_free(st);
+	shcap_capsule_free(cap);
+	shcap_mesh_free(m);
+	free(x);
+	return cpu;
+}
+
 int main(void)
 {
 	static const int ps[] = { 8, 12, 16, 24 };
@@ -97,6 +152,15 @@ int main(void)
 		printf("%4d %4d %7zu %11.3f %11.3f %11.3f %11.3f\n", p, q,
 		       grid_points(q), ms[0], ms[1], ms[2], ms[3]);
 		free(ref);
+	}
+	printf("# red cell, p 12, Omega 5/3, H 2, neo-Hookean, one period, imex4 tol 1e-5, "
+	       "1 thread\n");
+	printf("%4s %6s %6s %8s %6s %7s %10s\n", "p", "Ca", "KB", "cpu_s", "steps", "evals",
+	       "vol_drift");
+	for (int i = 0; i < 2; i++) {
+		double ca = i ? 0.15 : 0.01, with = rbc_run(12, ca, 0.01), without = rbc_run(12, ca, 0);
+		printf("# p 12 Ca %g: red cell with bending / without = %.2f (at most 1.5 wanted)\n",
+		       ca, with / without);
 	}
 	return 0;
 }
