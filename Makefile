@@ -26,7 +26,7 @@ MAN1      = $(wildcard man/man1/*.1)
 MAN5      = $(wildcard man/man5/*.5)
 
 .PHONY: all deps check test bench demo install uninstall clean lint-man unit \
-        check-asan check-valgrind fuzz fuzz-build
+        check-asan check-valgrind fuzz fuzz-build mutants
 # Objects of the tools are intermediate to make; keep them so nothing rebuilds twice.
 .SECONDARY:
 
@@ -90,6 +90,18 @@ demo:
 	@$(MAKE) -s deps
 	@$(MAKE) all
 	@sh share/demo.sh
+
+# mutants: every small defect of tests/mutants.tsv (a file, a literal in it, its
+# replacement, the tests that must catch it, the claim it breaks) put into a scratch
+# copy of the tree in turn; each must make one of its tests fail (tests/mutants.sh).
+# MUTANTS=name,name runs those alone. Not part of make check: it rebuilds and reruns
+# tests once per mutant.
+MUTANTS =
+
+mutants:
+	@$(MAKE) -s deps
+	@$(MAKE) all unit
+	@sh tests/mutants.sh $(MUTANTS)
 
 # ---- hostile input: sanitizers, valgrind, fuzzing (none of them part of make check) ----
 # check-asan: everything rebuilt in build-asan/ and bin-asan/ with AddressSanitizer and

@@ -4,9 +4,10 @@
 # without the estimate, bit for bit; /estimate holds a complete companion at degree 4
 # that is the run of the same scene from a degree-4 mesh (to 1e-9: the two meshes
 # analyse the sphere on different grids), the moved states start at the run's initial
-# state and drift from it by the accumulated step errors (between 1e-9 and 1e-3 a
-# here), and a space factor in (0, 1] at every output; --estimate needs p >= 6 (exit 2,
-# no output); a companion stopped by the volume bound moves two degrees up; an
+# state and drift from it by the accumulated step errors (measured 2.83e-5 a at the
+# last output; the window 1e-5 .. 1e-4 holds it within 3.5x, and a sum a quarter of
+# its size falls out of it), and a space factor in (0, 1] at every output; --estimate
+# needs p >= 6 (exit 2, no output); a companion stopped by the volume bound moves two degrees up; an
 # interrupted run resumes its estimate: /state and the companion bit for
 # bit, the moved states to round-off (they are stored as x + G and G is recovered by a
 # subtraction); imex2's migration time error at tol 1e-3, which the migration drift
@@ -50,7 +51,7 @@ h5dump -A 0 -y -w 0 -m '%.17g' -d '/state/x' est.h5 | sed -n '/DATA {/,/}/p' | t
 h5dump -A 0 -y -w 0 -m '%.17g' -d '/estimate/time/x' est.h5 | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]' > xg.txt
 paste x.txt xg.txt | awk -v nc=243 '{ d = $2 - $1; d = d < 0 ? -d : d; r = int((NR - 1) / nc)
 	if (r == 0 && d > m0) m0 = d; if (r == 10 && d > m1) m1 = d }
-	END { printf "row 0: %.3g, last row: %.3g\n", m0, m1; exit !(NR == 11 * nc && m0 == 0 && m1 > 1e-9 && m1 < 1e-3) }' > log
+	END { printf "row 0: %.3g, last row: %.3g\n", m0, m1; exit !(NR == 11 * nc && m0 == 0 && m1 > 1e-5 && m1 < 1e-4) }' > log
 report $? "moved states: row 0 the initial state, the last $(cat log)"
 h5dump -A 0 -y -w 0 -d /estimate/space_factor est.h5 | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]' |
 	awk '{ n++; if (!($1 > 0 && $1 <= 1)) bad++ } END { exit !(n == 11 && !bad) }'

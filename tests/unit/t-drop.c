@@ -148,26 +148,32 @@ static struct steady steady_drop(double lambda, double ca)
 
 /* With a viscosity contrast the next term of D in Ca is larger (relative 1.4e-3 at
  * lambda 5, Ca 0.01, 3.4e-4 at 0.005, 5.6e-3 at 0.02: exactly Ca²), so the first-order
- * coefficient is extrapolated from Ca 0.01 and 0.005: measured to 4.2e-7 at lambda 0.2
- * and 1.3e-6 at lambda 5 (p = 6, tol 1e-7; 4e-8 and 7e-7 at p = 8, tol 1e-8), where
- * 5e-6 is 4 times the larger.
+ * coefficient is extrapolated from Ca 0.01 and 0.005: measured to 4e-9 at lambda 0.2
+ * and 1.3e-6 at lambda 5 (p = 6, tol 1e-7), where 5e-6 is 3.8 times the larger.
  * The same runs give the particle stresslet with its double layer (moments.h): Taylor's
  * (1932) emulsion viscosity, S = (4π/3) μ a³ (2 + 5λ)/(1 + λ) E, with E_xy = 1/2 and
  * μ γ a³ = Ca σ a², is S_xy/Ca -> (2π/3)(2 + 5λ)/(1 + λ) as Ca -> 0. S_xy is odd in Ca
  * (reversing the flow mirrors x), so its next term is Ca² and the same Richardson
- * extrapolation holds: measured to 4.5e-7 at lambda 0.2 and 1.1e-6 at lambda 5, where
- * 5e-6 is 4.5 times the larger. The normal stress differences are even in Ca, of order
- * Ca²: with the particle stress S/V_box and φ = V/V_box, Schowalter, Chaffey & Brenner
- * (1968, J. Colloid Interface Sci. 26, 152) give
+ * extrapolation holds: measured to 1.5e-7 at lambda 0.2 and 1.0e-6 at lambda 5, where
+ * 5e-6 is 5 times the larger. The normal stress differences are even in Ca, of order
+ * Ca² (their next term Ca⁴): with the particle stress S/V_box and φ = V/V_box,
+ * Schowalter, Chaffey & Brenner (1968, J. Colloid Interface Sci. 26, 152) give
  *     N1/(φ μ γ) = (S_xx − S_yy)/(Ca V) =  Ca (19λ + 16)²/(40 (λ + 1)²),
- *     N2/(φ μ γ) = (S_yy − S_zz)/(Ca V) = −Ca (19λ + 16)(29λ² + 61λ + 50)/(280 (λ + 1)³);
- * at Ca 0.01 measured to 2.0e-4 and 2.2e-4 at lambda 0.2, to 3.1e-3 and 3.5e-3 at
- * lambda 5 (the relative Ca² term: 5.8e-4 and 6.1e-4 at Ca 0.005), where ntol is 5 and
- * 3 times those. At Ca 0.005 they hold a part of the stresslet so small (7e-4 σ a²) that
- * the step tolerance shows (2.8e-3 at lambda 0.2): no extrapolation. */
-static void taylor_contrast(double lambda, double tol, double stol, double ntol)
+ *     N2/(φ μ γ) = (S_yy − S_zz)/(Ca V) = −Ca (19λ + 16)(29λ² + 61λ + 50)/(280 (λ + 1)³).
+ * At lambda 5 their Ca² term is large (relative 3.2e-3 and 3.6e-3 at Ca 0.01, 5.8e-4
+ * and 6.7e-4 at 0.005), so they are extrapolated as D is: measured to 2.8e-4 and
+ * 3.1e-4 (what is left is the discretisation's, p = 6). At lambda 0.2 the Ca² term is
+ * small and Ca 0.005 holds a part of the stresslet so small (7e-4 σ a²) that the step
+ * tolerance shows (1.2e-3): there Ca 0.01 alone, measured to 3.5e-4 and 3.2e-4. ntol
+ * 1e-3 is 2.8 to 3.6 times each. (shcap-step through the same scene, as
+ * tests/t0355-lambda-tools.sh runs it, gives the same numbers.) */
+static void taylor_contrast(double lambda, double tol, double stol, double ntol, int xn)
 {
 	struct steady r1 = steady_drop(lambda, 0.01), r2 = steady_drop(lambda, 0.005);
+	/* N/(Ca² V) at Ca 0.01, or extrapolated to Ca -> 0 from 0.01 and 0.005 */
+	double n1 = xn ? (4 * r2.n1 / 0.005 - r1.n1 / 0.01) / 3 : r1.n1 / 0.01;
+	double n2 = xn ? (4 * r2.n2 / 0.005 - r1.n2 / 0.01) / 3 : r1.n2 / 0.01;
+	const char *how = xn ? "Richardson from Ca 0.01 and 0.005" : "Ca 0.01";
 
 	ok_rel((4 * r2.d - r1.d) / 3, (19 * lambda + 16) / (16 * lambda + 16), tol, "D/Ca -> "
 	       "(19 lambda + 16)/(16 lambda + 16) as Ca -> 0 (Taylor 1932; lambda = %g, "
@@ -175,12 +181,12 @@ static void taylor_contrast(double lambda, double tol, double stol, double ntol)
 	ok_rel((4 * r2.sxy - r1.sxy) / 3, taylor_sxy(lambda), stol, "S_xy/Ca -> (2 pi/3)(2 + "
 	       "5 lambda)/(1 + lambda) as Ca -> 0, the stresslet with its double layer (Taylor "
 	       "1932; lambda = %g, Richardson; rel %g)", lambda, stol);
-	ok_rel(r1.n1 / V0, 0.01 * scb_n1(lambda), ntol, "N1/(phi mu gamma) = (S_xx - S_yy)/(Ca "
-	       "V) = Ca (19 lambda + 16)^2/(40 (lambda + 1)^2), O(Ca^2) (Schowalter, Chaffey & "
-	       "Brenner 1968; lambda = %g, Ca 0.01; rel %g)", lambda, ntol);
-	ok_rel(r1.n2 / V0, 0.01 * scb_n2(lambda), ntol, "N2/(phi mu gamma) = (S_yy - S_zz)/(Ca "
-	       "V) = -Ca (19 lambda + 16)(29 lambda^2 + 61 lambda + 50)/(280 (lambda + 1)^3) "
-	       "(Schowalter, Chaffey & Brenner 1968; lambda = %g, Ca 0.01; rel %g)", lambda, ntol);
+	ok_rel(n1 / V0, scb_n1(lambda), ntol, "N1/(phi mu gamma Ca) = (S_xx - S_yy)/(Ca² V) -> "
+	       "(19 lambda + 16)^2/(40 (lambda + 1)^2) (Schowalter, Chaffey & Brenner 1968; "
+	       "lambda = %g, %s; rel %g)", lambda, how, ntol);
+	ok_rel(n2 / V0, scb_n2(lambda), ntol, "N2/(phi mu gamma Ca) = (S_yy - S_zz)/(Ca² V) -> "
+	       "-(19 lambda + 16)(29 lambda^2 + 61 lambda + 50)/(280 (lambda + 1)^3) "
+	       "(Schowalter, Chaffey & Brenner 1968; lambda = %g, %s; rel %g)", lambda, how, ntol);
 }
 
 /* The stresslet of the steady drop of taylor() (p 8, tol 1e-8, one Ca: no Richardson);
@@ -287,8 +293,8 @@ int main(void)
 {
 	taylor(1, 2e-4);
 	relaxation(1, 2e-4);
-	taylor_contrast(0.2, 5e-6, 5e-6, 1e-3);
-	taylor_contrast(5, 5e-6, 5e-6, 1e-2);
+	taylor_contrast(0.2, 5e-6, 5e-6, 1e-3, 0);
+	taylor_contrast(5, 5e-6, 5e-6, 1e-3, 1);
 	relaxation(0.2, 2e-4);
 	relaxation(5, 2e-4);
 	long_shear();

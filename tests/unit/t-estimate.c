@@ -2,7 +2,9 @@
  * the space factor on spectra built to give known tail norms, the combination of the
  * two parts, and the stepper's accumulated error estimates against the true global
  * error of a short run (paper scene, p = 8): the sum must cover the error of every
- * method (ratio >= 1/2, the study's bound) without exceeding it absurdly. */
+ * method (ratio >= 1/2, the study's bound; each method's band is 3x either way of its
+ * measured ratio) without exceeding it absurdly, and each method keeps its error near
+ * what its tolerance gives. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,17 +120,24 @@ static double norm(const double *a, const double *b, size_t n)
 	return norm_from((int)sqrt(n / 3.0) - 1, 0, a, b);
 }
 
-/* The sum of the step errors against the true error (a run at tol 1e-9): at least
- * half of it (the study's bound), at most 1000 times (the imex sum is the error of the
- * lower-order entry, larger by construction: measured 3.1 (imex4), 120 (imex2), 3.1
- * (rkf45)). In the stiff degrees 5-8 the sums are carried by the linearised operator,
- * so they decay as the true error does: within 30x (measured 2.1, 14, 2.5; without the
- * carrying imex2's was 74x and rkf45's 10x, and over two periods dN's time part read
- * 85x). The sum also leaves the run itself unchanged, bit for bit. */
+/* The sum of the step errors against the true error (a run at tol 1e-9), per method,
+ * within 3x either way of the ratio measured: 3.08 (imex4), 120 (imex2), 3.14 (rkf45;
+ * the imex sum is the error of the lower-order entry, larger by construction), every
+ * lower bound at least the study's 1/2. In the stiff degrees 5-8 the sums are carried by
+ * the linearised operator, so they decay as the true error does: measured 2.07, 14.1,
+ * 2.51 (without the carrying imex2's was 74x and rkf45's 10x, and over two periods dN's
+ * time part read 85x), bands 3x either way. A sum a quarter of its size (stepper.c, a
+ * scratch copy) falls below every lower bound. The error control itself: each method's
+ * true error at t = 0.5 within 3.6x of what it is (2.75e-5 at imex4's tol 1e-4, 4.05e-5
+ * at imex2's, 3.9e-6 at rkf45's 1e-5): steps accepted above the tolerance exceed it. The
+ * sum also leaves the run itself unchanged, bit for bit. */
 static void test_error_sum(void)
 {
 	const int methods[] = { SHCAP_METHOD_IMEX4, SHCAP_METHOD_IMEX2, SHCAP_METHOD_RKF45 };
-	const double tols[] = { 1e-4, 1e-4, 1e-5 };
+	const double tols[] = { 1e-4, 1e-4, 1e-5 }, most[] = { 1e-4, 1.2e-4, 1.2e-5 };
+	/* bands of est/err: all degrees, then degrees 5-8 */
+	const double lo[] = { 1, 40, 1 }, hi[] = { 10, 400, 10 };
+	const double lo5[] = { 0.7, 4.5, 0.8 }, hi5[] = { 7, 45, 8 };
 	size_t n = 3 * shcap_sht_ncoef(8);
 	double *ref = malloc(4 * n * sizeof *ref), *x = ref + n, *g = x + n, *y = g + n;
 
@@ -139,12 +148,15 @@ static void test_error_sum(void)
 		double err = norm(x, ref, n), est = norm(g, NULL, n);
 		ok(r == 0 && run_to(methods[i], tols[i], y, NULL) == 0 &&
 		   memcmp(x, y, n * sizeof *x) == 0, "%s: the error sum leaves the run unchanged", name);
-		ok(est >= 0.5 * err && est <= 1000 * err, "%s tol %g: error sum %.3g against the "
-		   "true error %.3g (ratio %.3g, within 0.5..1000)", name, tols[i], est, err, est / err);
+		ok(r == 0 && err <= most[i], "%s tol %g: the true error %.3g at t = 0.5 is at most %g",
+		   name, tols[i], err, most[i]);
+		ok(est >= lo[i] * err && est <= hi[i] * err, "%s tol %g: error sum %.3g against the "
+		   "true error %.3g (ratio %.3g, within %g..%g)", name, tols[i], est, err, est / err,
+		   lo[i], hi[i]);
 		err = norm_from(8, 5, x, ref), est = norm_from(8, 5, g, NULL);
-		ok(est >= 0.5 * err && est <= 30 * err, "%s: its degrees 5-8 (the stiff membrane "
-		   "modes) %.3g against the true %.3g (ratio %.3g, within 0.5..30)", name, est, err,
-		   est / err);
+		ok(est >= lo5[i] * err && est <= hi5[i] * err, "%s: its degrees 5-8 (the stiff "
+		   "membrane modes) %.3g against the true %.3g (ratio %.3g, within %g..%g)", name, est,
+		   err, est / err, lo5[i], hi5[i]);
 	}
 	free(ref);
 }

@@ -341,8 +341,8 @@ static double einstein_check(void)
 
 	check_fields(&fl, "rigid sphere");
 	/* a rigid sphere's surface does not move: its double layer is zero for any λ */
-	measure(&s, 1000, 1, &m);
-	measure(&s, 1, 1, &m1);
+	ok(!measure(&s, 1000, 1, &m) && !measure(&s, 1, 1, &m1), "rigid sphere: measured at λ = "
+	   "1000 and 1");
 	printf("# Einstein: achieved %.2g\n", rel_to_E(m.stresslet, want));
 	ok(rel_to_E(m.stresslet, want) < RTOL,
 	   "Einstein: rigid sphere held fixed in pure strain, S = (20/3) π μ a³ E (λ = 1000)");
@@ -406,8 +406,8 @@ static void rigid_motion_check(void)
 	moved.Om[0] = 0.1, moved.Om[1] = -0.5, moved.Om[2] = 0.35; /* the vorticity of a shear */
 	s = state_of(&fl, 0);
 	t = state_of(&moved, 0);
-	measure(&s, 5, 1, &m);
-	measure(&t, 5, 1, &mm);
+	ok(!measure(&s, 5, 1, &m) && !measure(&t, 5, 1, &mm), "λ = 5: the drop measured, with "
+	   "and without the rigid motion");
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 3; b++)
 			d = fmax(d, fabs(m.stresslet[a][b] - mm.stresslet[a][b]));
@@ -461,8 +461,9 @@ static void ellipsoid_check(void)
 	on_grid(p, ell_position, &e, x, 1);
 	on_grid(p, ell_velocity, &e, u, 1);
 	on_grid(q, ell_load, NULL, f, 0);
-	shcap_moments_eval_lambda(w, 0, 1, CA, 1, x, u, f, &m1);
-	shcap_moments_eval_lambda(w, 0, 1, CA, lambda, x, u, f, &m5);
+	ok(w && !shcap_moments_eval_lambda(w, 0, 1, CA, 1, x, u, f, &m1) &&
+	   !shcap_moments_eval_lambda(w, 0, 1, CA, lambda, x, u, f, &m5),
+	   "tilted ellipsoid: measured at λ = 1 and 5");
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 3; b++)
 			D[a][b] = m5.stresslet[a][b] - m1.stresslet[a][b];
@@ -490,11 +491,13 @@ static void lambda_one_and_errors(void)
 
 	for (size_t i = 0; i < 3 * nc; i++)
 		nanu[i] = NAN;
-	shcap_moments_eval(w, 0, 1, CA, s.x, NULL, s.f, &a);
-	shcap_moments_eval_lambda(w, 0, 1, CA, 1, s.x, nanu, s.f, &b);
+	ok(w && !shcap_moments_eval(w, 0, 1, CA, s.x, NULL, s.f, &a) &&
+	   !shcap_moments_eval_lambda(w, 0, 1, CA, 1, s.x, nanu, s.f, &b),
+	   "λ = 1: measured without u and with a NaN velocity");
 	ok(!memcmp(a.stresslet, b.stresslet, sizeof a.stresslet) && a.dN == b.dN &&
 	   isfinite(b.dN), "λ = 1: a NaN velocity leaves S and dN as without u, bit for bit");
-	shcap_moments_eval_lambda(w, 0, 1, CA, 5, s.x, NULL, s.f, &c);
+	ok(!shcap_moments_eval_lambda(w, 0, 1, CA, 5, s.x, NULL, s.f, &c),
+	   "λ = 5 without u: measured (the stresslet left out)");
 	ok(isnan(c.stresslet[0][1]) && isnan(c.dN) && c.dipole[0][1] == a.dipole[0][1],
 	   "λ = 5 without u: S and dN NaN, the load's dipole as at λ = 1");
 	ok(shcap_moments_eval_lambda(w, 0, 1, CA, -0.5, s.x, s.u, s.f, &c) == SHCAP_EINVAL &&
