@@ -206,9 +206,12 @@ lint-man:
 # Installing copies the built tree and writes nothing into it (shcap.pc is generated
 # straight into its destination), so it can run beside a build of the same tree.
 # Headers go to INCDIR/shcap (#include <shcap/sht.h>); man pages to MANDIR/man1 and
-# man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot.
+# man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot; the
+# Python reader of shcap files (share/python) to DATADIR/python, executable, so that
+# PREFIX/share/shcap/python/shcap_files.py runs as it is or is imported from there.
 .PHONY: dist distcheck
 GNUPLOT   = $(wildcard share/gnuplot/*.gp)
+PYTHON    = $(wildcard share/python/*.py)
 PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
             -e 's|@INCDIR@|$(INCDIR)|g' -e 's|@DATADIR@|$(DATADIR)|g' \
             -e 's|@VERSION@|$(VERSION)|g' -e 's|@HDF5_PC@|$(HDF5_PC)|g' \
@@ -216,13 +219,16 @@ PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCDIR)/shcap \
-	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(DATADIR)/gnuplot
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(DATADIR)/gnuplot \
+	  $(DESTDIR)$(DATADIR)/python
 	cp -f $(TOOLS) $(DESTDIR)$(BINDIR)/
 	cp -f $(BUILD)/libshcap.a $(DESTDIR)$(LIBDIR)/
 	cp -f $(PUB_HDR) $(DESTDIR)$(INCDIR)/shcap/
 	cp -f $(MAN1) $(DESTDIR)$(MANDIR)/man1/
 	cp -f $(MAN5) $(DESTDIR)$(MANDIR)/man5/
 	cp -f $(GNUPLOT) $(DESTDIR)$(DATADIR)/gnuplot/
+	cp -f $(PYTHON) $(DESTDIR)$(DATADIR)/python/
+	chmod 755 $(PYTHON:share/python/%=$(DESTDIR)$(DATADIR)/python/%)
 	sed $(PC_SED) share/shcap.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/shcap.pc
 
 uninstall:
@@ -231,7 +237,8 @@ uninstall:
 	rm -rf $(DESTDIR)$(INCDIR)/shcap
 	rm -f $(MAN1:man/%=$(DESTDIR)$(MANDIR)/%) $(MAN5:man/%=$(DESTDIR)$(MANDIR)/%)
 	rm -f $(GNUPLOT:share/gnuplot/%=$(DESTDIR)$(DATADIR)/gnuplot/%)
-	-rmdir $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR) 2>/dev/null
+	rm -f $(PYTHON:share/python/%=$(DESTDIR)$(DATADIR)/python/%)
+	-rmdir $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR)/python $(DESTDIR)$(DATADIR) 2>/dev/null
 
 # The release tarball: the files of the commit HEAD (git archive), so that it is
 # exactly a commit; changes not committed are left out, with a warning.

@@ -2,6 +2,28 @@
 # Install what shcap needs to build and test when pkg-config cannot find it.
 # Debian/Ubuntu: through apt-get (as root, or with sudo). Elsewhere: name the packages.
 set -eu
+# `sh share/install-deps.sh gnuplot`: gnuplot, which the studies' figures need (study.mk
+# asks before a study runs any case), installed the same way or named.
+if [ "${1:-}" = gnuplot ]; then
+  command -v gnuplot >/dev/null 2>&1 && exit 0
+  if command -v apt-get >/dev/null 2>&1 &&
+     { [ "$(id -u)" -eq 0 ] || command -v sudo >/dev/null 2>&1; }; then
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    echo "shcap: installing gnuplot (the studies' figures) through apt-get: gnuplot-nox" >&2
+    $sudo apt-get update -qq &&
+      DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq gnuplot-nox >/dev/null &&
+      command -v gnuplot >/dev/null 2>&1 && exit 0
+    echo "shcap: apt-get could not install gnuplot-nox" >&2
+    exit 1
+  fi
+  cat >&2 <<MSG
+shcap: gnuplot not found, and no apt-get to install it: install gnuplot, e.g.
+  Fedora:  dnf install gnuplot
+  macOS:   brew install gnuplot
+MSG
+  exit 1
+fi
 missing=""
 for pc in fftw3 gsl; do
   pkg-config --exists "$pc" 2>/dev/null || missing="$missing $pc"

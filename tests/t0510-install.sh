@@ -1,7 +1,8 @@
 #!/bin/sh
 # make install / make uninstall: into a temporary PREFIX, the tools, man pages (man1,
-# man5), libshcap.a, the public headers under include/shcap, shcap.pc and the gnuplot
-# scripts land where they should; the installed tools run; man(1) finds the pages; a
+# man5), libshcap.a, the public headers under include/shcap, shcap.pc, the gnuplot
+# scripts and the Python reader (share/shcap/python/shcap_files.py, executable) land
+# where they should; the installed tools run; man(1) finds the pages; a
 # small C program built with `pkg-config --cflags --libs --static shcap` (warnings are
 # errors) transforms a field and back to 1e-13 and writes an shcap file; shcap.pc
 # requires the HDF5 flavour of the build (hdf5-serial where it exists) and its flags hold
@@ -51,15 +52,19 @@ done
 for f in "$top"/share/gnuplot/*.gp; do
 	[ -f "$P/share/shcap/gnuplot/${f##*/}" ] || missing="$missing share/shcap/gnuplot/${f##*/}"
 done
+for f in "$top"/share/python/*.py; do
+	[ -x "$P/share/shcap/python/${f##*/}" ] || missing="$missing share/shcap/python/${f##*/}"
+done
 for f in lib/libshcap.a lib/pkgconfig/shcap.pc; do
 	[ -f "$P/$f" ] || missing="$missing $f"
 done
 if [ -z "$missing" ]; then
-	ok "tools, headers, man1 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed"
-else nok "tools, headers, man1 and man5 pages, gnuplot scripts, libshcap.a, shcap.pc installed" \
+	ok "tools, headers, man1 and man5 pages, gnuplot scripts, the Python reader, libshcap.a, shcap.pc installed"
+else nok "tools, headers, man1 and man5 pages, gnuplot scripts, the Python reader, libshcap.a, shcap.pc installed" \
 	"missing:$missing"; fi
 if cmp -s "$top/lib/sht.h" "$P/include/shcap/sht.h" &&
-   cmp -s "$top/man/man5/shcap.5" "$P/share/man/man5/shcap.5"; then
+   cmp -s "$top/man/man5/shcap.5" "$P/share/man/man5/shcap.5" &&
+   cmp -s "$top/share/python/shcap_files.py" "$P/share/shcap/python/shcap_files.py"; then
 	ok "installed files are copies of the tree's"
 else nok "installed files are copies of the tree's"; fi
 if "$P/bin/shcap-mesh" -V | grep -q "^shcap-mesh (shcap) $version\$"; then
@@ -68,6 +73,14 @@ else nok "the installed shcap-mesh runs and says version $version"; fi
 if "$P/bin/shcap-mesh" -q -p 4 | "$P/bin/shcap-moments" -q --tsv - | grep -q '^0	1	4.18879'; then
 	ok "the installed tools form a pipeline (mesh | moments: V = 4 pi/3)"
 else nok "the installed tools form a pipeline"; fi
+# the installed reader runs from where it is (where python3-h5py is installed)
+if command -v python3 >/dev/null 2>&1 && python3 -c 'import h5py, numpy' 2>/dev/null; then
+	if "$P/share/shcap/python/shcap_files.py" --help | grep -q 'show'; then
+		ok "the installed share/shcap/python/shcap_files.py runs (--help)"
+	else nok "the installed share/shcap/python/shcap_files.py runs (--help)"; fi
+else
+	skip "python3 with h5py and numpy not installed: the installed reader not run"
+fi
 if command -v man >/dev/null 2>&1; then
 	if man -M "$P/share/man" -w shcap-export 2>/dev/null | grep -q "$P/share/man/man1/shcap-export.1" &&
 	   man -M "$P/share/man" -w 5 shcap 2>/dev/null | grep -q "$P/share/man/man5/shcap.5"; then

@@ -131,6 +131,25 @@ $(OUT)/tsv/%.tsv: $(OUT)/mom/%.h5 ;
 # The scalar attributes of a group, as name<TAB>value lines (full precision).
 H5ATTRS   = sh $(STUDIES)/h5attrs.sh
 
+# The figures need gnuplot, so a goal that makes them (FIGURE_GOALS; a study adds its
+# own before including this file) looks for it when make starts, before any case runs:
+# the default gnuplot is installed if missing as `make deps` installs the rest
+# (share/install-deps.sh gnuplot: apt-get as root or with sudo), and where it cannot be
+# (or GNUPLOT names a program that is not there) make stops at once, having run nothing.
+# `make tables report` and the single runs need no gnuplot. check-gnuplot below stays
+# for a figure made on its own.
+FIGURE_GOALS += all results figures
+ifneq ($(filter $(FIGURE_GOALS),$(or $(MAKECMDGOALS),$(.DEFAULT_GOAL))),)
+ifeq ($(shell command -v $(GNUPLOT) >/dev/null 2>&1 && echo yes),)
+ifneq ($(GNUPLOT),gnuplot)
+$(error GNUPLOT=$(GNUPLOT) not found: the figures need it; no case was run (make tables report need no gnuplot))
+endif
+ifeq ($(shell sh $(TOP)/share/install-deps.sh gnuplot >&2 && echo yes),)
+$(error gnuplot not found: the figures need it; no case was run. Debian/Ubuntu: apt-get install -y gnuplot-nox (or make GNUPLOT=/path/to/gnuplot; make tables report need no gnuplot))
+endif
+endif
+endif
+
 check-gnuplot:
 	@command -v $(GNUPLOT) >/dev/null 2>&1 || { \
 	  echo "gnuplot not found: the figures need it." >&2; \

@@ -16,6 +16,9 @@
 # date is re-run.  Tables, figures and REPORT.md go to results-$(SET)/.
 
 HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+# the goals besides all, results and figures that make figures: gnuplot is looked for
+# before their runs (study.mk)
+FIGURE_GOALS = quick lambda
 include $(HERE)/../study.mk
 
 SET    ?= full

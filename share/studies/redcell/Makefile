@@ -22,6 +22,9 @@
 # Runs go to out/run/NAME.h5 (not in git); the small results to results/.
 
 HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+# the goals besides all, results and figures that make figures: gnuplot is looked for
+# before their runs (study.mk)
+FIGURE_GOALS = wrinkle redcell
 include $(HERE)/../study.mk
 
 EXPORT   = $(SHCAP_BIN)/shcap-export

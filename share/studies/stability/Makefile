@@ -20,6 +20,9 @@
 # is usable.
 
 HERE := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
+# the goals besides all, results and figures that make figures: gnuplot is looked for
+# before their runs (study.mk)
+FIGURE_GOALS = lambda bending
 include $(HERE)/../study.mk
 
 GRID    ?= subset
