@@ -148,14 +148,15 @@ static struct steady steady_drop(double lambda, double ca)
 
 /* With a viscosity contrast the next term of D in Ca is larger (relative 1.4e-3 at
  * lambda 5, Ca 0.01, 3.4e-4 at 0.005, 5.6e-3 at 0.02: exactly Ca²), so the first-order
- * coefficient is extrapolated from Ca 0.01 and 0.005: measured to 4e-9 at lambda 0.2
- * and 1.3e-6 at lambda 5 (p = 6, tol 1e-7), where 5e-6 is 3.8 times the larger.
+ * coefficient is extrapolated from Ca 0.01 and 0.005: measured to 3.9e-9 at lambda 0.2
+ * and 1.3e-6 at lambda 5 (p = 6, tol 1e-7), where 2e-8 and 5e-6 are 5.2 and 3.7 times
+ * those.
  * The same runs give the particle stresslet with its double layer (moments.h): Taylor's
  * (1932) emulsion viscosity, S = (4π/3) μ a³ (2 + 5λ)/(1 + λ) E, with E_xy = 1/2 and
  * μ γ a³ = Ca σ a², is S_xy/Ca -> (2π/3)(2 + 5λ)/(1 + λ) as Ca -> 0. S_xy is odd in Ca
  * (reversing the flow mirrors x), so its next term is Ca² and the same Richardson
  * extrapolation holds: measured to 1.5e-7 at lambda 0.2 and 1.0e-6 at lambda 5, where
- * 5e-6 is 5 times the larger. The normal stress differences are even in Ca, of order
+ * 6e-7 and 5e-6 are 4 and 5 times those. The normal stress differences are even in Ca, of order
  * Ca² (their next term Ca⁴): with the particle stress S/V_box and φ = V/V_box,
  * Schowalter, Chaffey & Brenner (1968, J. Colloid Interface Sci. 26, 152) give
  *     N1/(φ μ γ) = (S_xx − S_yy)/(Ca V) =  Ca (19λ + 16)²/(40 (λ + 1)²),
@@ -255,8 +256,8 @@ static void relaxation(double lambda, double tol)
 	   "relaxes to t = %g", 5 * 0.457 / want);
 	rate = log(m1.d_taylor / m2.d_taylor) / (0.457 / want);
 	/* measured 0.457119 against 16/35 = 0.457143: 5.2e-5, an independent check of the
-	 * tension law, the single layer and the time unit of --flow none; 4.3e-5 and 5.4e-5
-	 * at lambda 0.2 and 5 (the times scaled to the rate); 2e-4 is 4 times the largest */
+	 * tension law, the single layer and the time unit of --flow none; 5.4e-5 and 4.3e-5
+	 * at lambda 0.2 and 5 (the times scaled to the rate); 2e-4 is 3.7 times the largest */
 	ok_rel(rate, want, tol, "D decays at Rallison's rate %.6f sigma/(mu a) (lambda = %g; "
 	       "rel %g)", want, lambda, tol);
 	ok_rel(m2.volume, V0, 1e-11, "volume kept to 1e-11 (measured 1.5e-13)");
@@ -293,7 +294,7 @@ int main(void)
 {
 	taylor(1, 2e-4);
 	relaxation(1, 2e-4);
-	taylor_contrast(0.2, 5e-6, 5e-6, 1e-3, 0);
+	taylor_contrast(0.2, 2e-8, 6e-7, 1e-3, 0);
 	taylor_contrast(5, 5e-6, 5e-6, 1e-3, 1);
 	relaxation(0.2, 2e-4);
 	relaxation(5, 2e-4);
