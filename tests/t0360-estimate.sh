@@ -79,7 +79,9 @@ else nok "its 11 space factors rewritten for degree 6"; fi
 # to the last output) against the same run at imex4, tol 1e-6 (whose own error there
 # is 7.7e-6, 0.4 % of the difference). Measured: true/estimate 0.61, estimate 1.6x the
 # true; without the drift the estimate was 1/8 of the true error. Bound: the issue's 2x
-# either way below, 30x above.
+# either way below, 30x above. The true error itself, 1.84e-3 a (382 steps), is the
+# error control's: at most 3x that (steps accepted 30x above --tol, stepper.c in a
+# scratch copy, pass t-estimate, whose short run is paced by the steps' growth limit).
 TWO="-q --threads 1 --ca 0.15 --omega 1.6666666666666667 --t-end 7.54 --dt-out 0.1"
 check "imex2 --tol 1e-3 --estimate, two periods" shcap-step $TWO --method imex2 --tol 1e-3 --estimate -o i2.h5 m8.h5
 check "imex4 --tol 1e-6, two periods" shcap-step $TWO --method imex4 --tol 1e-6 -o i4.h5 m8.h5
@@ -89,8 +91,8 @@ echo "$(y0 i2.h5 /state/x 0) $(y0 i2.h5 /state/x $last) $(y0 i2.h5 /estimate/tim
      "$(y0 i2.h5 /estimate/time/x $last) $(y0 i4.h5 /state/x 0) $(y0 i4.h5 /state/x $last)" |
 	awk '{ tr = ($2 - $1) - ($6 - $5); es = ($4 - $3) - ($2 - $1); tr = tr < 0 ? -tr : tr
 	       es = es < 0 ? -es : es; printf "true %.3g, estimate %.3g", tr, es
-	       exit !(NF == 6 && tr > 0 && tr <= 2 * es && es <= 30 * tr) }' > log
-report $? "imex2's migration time error within the estimate's bounds: $(cat log)"
+	       exit !(NF == 6 && tr > 0 && tr <= 2 * es && es <= 30 * tr && tr <= 5.5e-3) }' > log
+report $? "imex2's migration time error within the estimate's bounds, and at most 5.5e-3 a (measured 1.84e-3): $(cat log)"
 
 # degree below 6: refused before any work
 check "shcap-mesh -p 5" shcap-mesh -q -p 5 -o m5.h5

@@ -3,13 +3,14 @@
 # error (issue 23). Two scenes to t = 1 at p 8 with --estimate, each against the same
 # scene at p 16 (its error is far below p 8's: the reference): the paper's scene (Ca
 # 0.15, Omega 5/3, H 2) and one off it (steady shear, Ca 0.6, H 1.5). The tolerance
-# 1e-7 keeps the step errors, and so the time part of the estimate, well below the
-# spatial ones, so the estimate of the quantities below is its space part. At t = 1
+# 1e-7 keeps the step errors, and so the time part of the estimate, below the spatial
+# ones, so the estimate of most quantities below is its space part. At t = 1
 # every quantity's estimate (shcap-moments' NAME_err) must be at least half its true
 # error |Q_8 - Q_16| (the README: no bar understated by more than 2x) and at most 300
 # times it. Measured (OMP 1): paper scene 2.9 (d_hat) .. 49 (stresslet_xx); the other
-# 1.3 (l_max) .. 74 (d_taylor); 300 is about 4x the largest, and the space part 100x too
-# small (lib/run.c, a scratch copy) gives 0.03 and 0.014. TAP on stdout.
+# 1.3 (l_max) .. 74 (d_taylor); 300 is about 4x the largest. The space part 100x too
+# small (lib/run.c, a scratch copy) fails 18 of the 22 (down to 0.013; the other four
+# are held by their time part). TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"

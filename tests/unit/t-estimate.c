@@ -127,9 +127,10 @@ static double norm(const double *a, const double *b, size_t n)
  * the linearised operator, so they decay as the true error does: measured 2.07, 14.1,
  * 2.51 (without the carrying imex2's was 74x and rkf45's 10x, and over two periods dN's
  * time part read 85x), bands 3x either way. A sum a quarter of its size (stepper.c, a
- * scratch copy) falls below every lower bound. The error control itself: each method's
- * true error at t = 0.5 within 3.6x of what it is (2.75e-5 at imex4's tol 1e-4, 4.05e-5
- * at imex2's, 3.9e-6 at rkf45's 1e-5): steps accepted above the tolerance exceed it. The
+ * scratch copy) falls below every lower bound. Each method's true error at t = 0.5 is
+ * held within 3.6x of what it is (2.75e-5 at imex4's tol 1e-4, 4.05e-5 at imex2's,
+ * 3.9e-6 at rkf45's 1e-5). (This short run's steps are paced by their growth limit, not
+ * by the tolerance: the acceptance test itself is guarded by t0360's two periods.) The
  * sum also leaves the run itself unchanged, bit for bit. */
 static void test_error_sum(void)
 {
