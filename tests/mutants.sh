@@ -44,10 +44,12 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/shcap-mutants.XXXXXX") || exit 2
 trap 'rm -rf "$work"' EXIT
 trap 'exit 1' INT TERM
 
-# the source tree and its build, once; every mutant copies it (cp -p keeps the times)
+# the source tree and its build, once (not the other builds, the studies' runs, the
+# demo's files); every mutant copies it (cp -p keeps the times)
 mkdir "$work/base"
 (cd "$top" && tar cf - --exclude=./.git --exclude='./build-*' --exclude='./bin-*' \
-	--exclude='./shcap-*.tar.gz' .) | (cd "$work/base" && tar xpf -) ||
+	--exclude='./shcap-*.tar.gz' --exclude='./share/studies/*/out' --exclude=./demo .) |
+	(cd "$work/base" && tar xpf -) ||
 	{ echo "mutants.sh: cannot copy the tree into $work" >&2; exit 2; }
 
 caught=0 survived=0 stale=0 broken=0 total=0 t_start=$(date +%s)
@@ -103,7 +105,7 @@ one() {
 	done
 	s=$(($(date +%s) - t0))
 	if [ -n "$by" ]; then
-		why=$(grep -m1 '^not ok' "$work/test.log" | cut -c1-110)
+		why=$(grep -m1 '^not ok' "$work/test.log" | awk '{ print (length > 160 ? substr($0, 1, 157) "..." : $0) }')
 		echo "$name: caught by $by (${s} s)${why:+: $why}"
 		caught=$((caught + 1))
 	else
@@ -126,6 +128,9 @@ while IFS="$tab" read -r name file lit rep tests claim <&3; do
 	one "$name" "$file" "$lit" "$rep" "$tests" "${claim:-}"
 done 3<"$list"
 
+# the processor time of the builds and tests (times: the children's line, "XmYs XmYs")
+cpu=$(times | sed -n 2p | awk '{ s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m")
+	s += 60 * a[1] + a[2] } printf "%.0f", s }')
 echo "mutants: $total, caught $caught, survived $survived, stale $stale," \
-	"build failed $broken ($(($(date +%s) - t_start)) s)"
+	"build failed $broken ($(($(date +%s) - t_start)) s, $cpu s of processor time)"
 [ "$total" -gt 0 ] && [ "$caught" -eq "$total" ]

@@ -4,7 +4,8 @@
  * wall that its image quadrature needs the finest grids, on the top rung, and
  * tolerance 0 always takes the top. A mesh without upsampling (fine degree q = p, below
  * the targets' p + 1) gives the velocity of an upsampled one to its aliasing error (it
- * read the load off the wrong grid before). */
+ * read the load off the wrong grid before). The volume of two ellipsoids against
+ * (4π/3) abc. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -133,8 +134,42 @@ static void test_no_upsampling(void)
 	free(ref);
 }
 
+/* The volume (1/3) ∫ x·n dS that the volume-drift bound watches (capsule.c), against
+ * the exact volume of two ellipsoids (4π/3) abc: shape() has abc = 1.2 x 0.9/1.08 = 1,
+ * and (1.5, 0.8, 0.6) scaled from it, off-centre. Degree-1 shapes are band-limited, so
+ * the quadrature is exact: measured to 8.5e-16 and 8.8e-16; 1e-13 leaves room for any
+ * libm. Only ratios to the initial volume reach a run, so this is the one check of its
+ * scale (a volume 0.1 % off passed every other test). */
+static void test_volume(void)
+{
+	struct shcap_scene sc = { .ca = 1, .wall = 1, .lambda = 1 };
+	const int p = 8;
+	size_t nc = shcap_sht_ncoef(p);
+	double *x = malloc(3 * nc * sizeof *x);
+	shcap_capsule *c;
+
+	shape(p, 2, 0, x);
+	c = shcap_capsule_alloc(p, 2 * p, x, &sc);
+	if (!c) {
+		ok(0, "capsule p = 8: %s", shcap_errmsg());
+		free(x);
+		return;
+	}
+	ok_rel(shcap_capsule_volume(c, x), 4 * M_PI / 3, 1e-13, "volume of the ellipsoid "
+	       "(1.2, 0.9, 1/1.08) at height 2: (4 pi/3) abc = 4 pi/3 (rel 1e-13)");
+	x[shcap_sht_index(1, 1)] *= 1.5 / 1.2;
+	x[nc + shcap_sht_index(1, -1)] *= 0.8 / 0.9;
+	x[2 * nc + shcap_sht_index(1, 0)] *= 0.6 * 1.08;
+	x[0] = 0.3 * sqrt(4 * M_PI);
+	ok_rel(shcap_capsule_volume(c, x), 4 * M_PI / 3 * 1.5 * 0.8 * 0.6, 1e-13, "volume of "
+	       "the ellipsoid (1.5, 0.8, 0.6) centred at x = 0.3: (4 pi/3) abc (rel 1e-13)");
+	shcap_capsule_free(c);
+	free(x);
+}
+
 int main(void)
 {
+	test_volume();
 	test_levels();
 	test_no_upsampling();
 	return done_testing();
