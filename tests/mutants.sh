@@ -129,7 +129,9 @@ while IFS="$tab" read -r name file lit rep tests claim <&3; do
 done 3<"$list"
 
 # the processor time of the builds and tests (times: the children's line, "XmYs XmYs")
-cpu=$(times | sed -n 2p | awk '{ s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m")
+# (into a file: in a pipeline times would run in a subshell, which has no children)
+times >"$work/times"
+cpu=$(sed -n 2p "$work/times" | awk '{ s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m")
 	s += 60 * a[1] + a[2] } printf "%.0f", s }')
 echo "mutants: $total, caught $caught, survived $survived, stale $stale," \
 	"build failed $broken ($(($(date +%s) - t_start)) s, $cpu s of processor time)"

@@ -80,8 +80,10 @@ else nok "its 11 space factors rewritten for degree 6"; fi
 # is 7.7e-6, 0.4 % of the difference). Measured: true/estimate 0.61, estimate 1.6x the
 # true; without the drift the estimate was 1/8 of the true error. Bound: the issue's 2x
 # either way below, 30x above. The true error itself, 1.84e-3 a (382 steps), is the
-# error control's: at most 3x that (steps accepted 30x above --tol, stepper.c in a
-# scratch copy, pass t-estimate, whose short run is paced by the steps' growth limit).
+# error control's: at most 3x that. (The step's error measured 30x too small, stepper.c
+# in a scratch copy, stops this run on the volume bound at t = 6.5; accepting steps 30x
+# above --tol changes nothing that matters, 377 steps and 2.12e-3, as the step
+# proposal already aims at --tol.)
 TWO="-q --threads 1 --ca 0.15 --omega 1.6666666666666667 --t-end 7.54 --dt-out 0.1"
 check "imex2 --tol 1e-3 --estimate, two periods" shcap-step $TWO --method imex2 --tol 1e-3 --estimate -o i2.h5 m8.h5
 check "imex4 --tol 1e-6, two periods" shcap-step $TWO --method imex4 --tol 1e-6 -o i4.h5 m8.h5

@@ -130,7 +130,7 @@ static double norm(const double *a, const double *b, size_t n)
  * scratch copy) falls below every lower bound. Each method's true error at t = 0.5 is
  * held within 3.6x of what it is (2.75e-5 at imex4's tol 1e-4, 4.05e-5 at imex2's,
  * 3.9e-6 at rkf45's 1e-5). (This short run's steps are paced by their growth limit, not
- * by the tolerance: the acceptance test itself is guarded by t0360's two periods.) The
+ * by the tolerance: the error control itself is guarded by t0360's two periods.) The
  * sum also leaves the run itself unchanged, bit for bit. */
 static void test_error_sum(void)
 {
