@@ -9,8 +9,8 @@
 # error |Q_8 - Q_16| (the README: no bar understated by more than 2x) and at most 300
 # times it. Measured (OMP 1): paper scene 2.9 (d_hat) .. 49 (stresslet_xx); the other
 # 1.3 (l_max) .. 74 (d_taylor); 300 is about 4x the largest. The space part 100x too
-# small (lib/run.c, a scratch copy) fails 18 of the 22 (down to 0.013; the other four
-# are held by their time part). TAP on stdout.
+# small (lib/run.c, a scratch copy) fails most of them (ratios down to 0.013; the few
+# that pass, e.g. stresslet_xx, are held by their time part). TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
