@@ -12,6 +12,11 @@ double shcap_scene_shear(const struct shcap_scene *scene, double t)
 	return scene->omega > 0 ? cos(scene->omega * t) : 1.0;
 }
 
+int shcap_scene_has_gravity(const struct shcap_scene *scene)
+{
+	return scene->gravity[0] != 0 || scene->gravity[1] != 0 || scene->gravity[2] != 0;
+}
+
 const char *shcap_scene_units(const struct shcap_scene *scene, const char *units)
 {
 	static const char *const no_flow[][2] = {

@@ -192,6 +192,10 @@ shcap_sphereop *shcap_sphereop_alloc(int p, int q, const double *ref_coef,
 	if (!(op = op_new(p)))
 		return NULL;
 	free_space.wall = 0;
+	/* the operator of the membrane and the fluid: a density difference moves the
+	 * reference sphere rigidly (the responses divide by eps the velocity of a
+	 * perturbation, which must vanish at eps = 0) and is left to the explicit part */
+	free_space.gravity[0] = free_space.gravity[1] = free_space.gravity[2] = 0;
 	if (!op->vsh) {
 		st = SHCAP_ENOMEM;
 	} else if (!is_sphere(p, ref_coef)) {
