@@ -27,7 +27,7 @@ MAN3      = $(wildcard man/man3/*.3)
 MAN5      = $(wildcard man/man5/*.5)
 
 .PHONY: all deps check test bench demo install uninstall clean lint-man unit \
-        check-asan check-valgrind fuzz fuzz-build
+        check-asan check-valgrind fuzz fuzz-build mutants
 # Objects of the tools are intermediate to make; keep them so nothing rebuilds twice.
 .SECONDARY:
 
@@ -91,6 +91,18 @@ demo:
 	@$(MAKE) -s deps
 	@$(MAKE) all
 	@sh share/demo.sh
+
+# mutants: every small defect of tests/mutants.tsv (a file, a literal in it, its
+# replacement, the tests that must catch it, the claim it breaks) put into a scratch
+# copy of the tree in turn; each must make one of its tests fail (tests/mutants.sh).
+# MUTANTS=name,name runs those alone. Not part of make check: it rebuilds and reruns
+# tests once per mutant.
+MUTANTS =
+
+mutants:
+	@$(MAKE) -s deps
+	@$(MAKE) all unit
+	@sh tests/mutants.sh $(MUTANTS)
 
 # ---- hostile input: sanitizers, valgrind, fuzzing (none of them part of make check) ----
 # check-asan: everything rebuilt in build-asan/ and bin-asan/ with AddressSanitizer and
@@ -195,9 +207,12 @@ lint-man:
 # Installing copies the built tree and writes nothing into it (shcap.pc is generated
 # straight into its destination), so it can run beside a build of the same tree.
 # Headers go to INCDIR/shcap (#include <shcap/sht.h>); man pages to MANDIR/man1 and
-# man3 and man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot.
+# man3 and man5, where man(1) and mandb(8) look; the gnuplot scripts to DATADIR/gnuplot;
+# the Python reader of shcap files (share/python) to DATADIR/python, executable, so
+# that PREFIX/share/shcap/python/shcap_files.py runs as it is or is imported from there.
 .PHONY: dist distcheck
 GNUPLOT   = $(wildcard share/gnuplot/*.gp)
+PYTHON    = $(wildcard share/python/*.py)
 PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
             -e 's|@INCDIR@|$(INCDIR)|g' -e 's|@DATADIR@|$(DATADIR)|g' \
             -e 's|@VERSION@|$(VERSION)|g' -e 's|@HDF5_PC@|$(HDF5_PC)|g' \
@@ -206,7 +221,7 @@ PC_SED    = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCDIR)/shcap \
 	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3 $(DESTDIR)$(MANDIR)/man5 \
-	  $(DESTDIR)$(DATADIR)/gnuplot
+	  $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR)/python
 	cp -f $(TOOLS) $(DESTDIR)$(BINDIR)/
 	cp -f $(BUILD)/libshcap.a $(DESTDIR)$(LIBDIR)/
 	cp -f $(PUB_HDR) $(DESTDIR)$(INCDIR)/shcap/
@@ -214,6 +229,8 @@ install: all
 	cp -f $(MAN3) $(DESTDIR)$(MANDIR)/man3/
 	cp -f $(MAN5) $(DESTDIR)$(MANDIR)/man5/
 	cp -f $(GNUPLOT) $(DESTDIR)$(DATADIR)/gnuplot/
+	cp -f $(PYTHON) $(DESTDIR)$(DATADIR)/python/
+	chmod 755 $(PYTHON:share/python/%=$(DESTDIR)$(DATADIR)/python/%)
 	sed $(PC_SED) share/shcap.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/shcap.pc
 
 uninstall:
@@ -223,7 +240,8 @@ uninstall:
 	rm -f $(MAN1:man/%=$(DESTDIR)$(MANDIR)/%) $(MAN3:man/%=$(DESTDIR)$(MANDIR)/%) \
 	  $(MAN5:man/%=$(DESTDIR)$(MANDIR)/%)
 	rm -f $(GNUPLOT:share/gnuplot/%=$(DESTDIR)$(DATADIR)/gnuplot/%)
-	-rmdir $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR) 2>/dev/null
+	rm -f $(PYTHON:share/python/%=$(DESTDIR)$(DATADIR)/python/%)
+	-rmdir $(DESTDIR)$(DATADIR)/gnuplot $(DESTDIR)$(DATADIR)/python $(DESTDIR)$(DATADIR) 2>/dev/null
 
 # The release tarball: the files of the commit HEAD (git archive), so that it is
 # exactly a commit; changes not committed are left out, with a warning.

@@ -4,9 +4,10 @@
 # without the estimate, bit for bit; /estimate holds a complete companion at degree 4
 # that is the run of the same scene from a degree-4 mesh (to 1e-9: the two meshes
 # analyse the sphere on different grids), the moved states start at the run's initial
-# state and drift from it by the accumulated step errors (between 1e-9 and 1e-3 a
-# here), and a space factor in (0, 1] at every output; --estimate needs p >= 6 (exit 2,
-# no output); a companion stopped by the volume bound moves two degrees up; an
+# state and drift from it by the accumulated step errors (measured 2.83e-5 a at the
+# last output; the window 1e-5 .. 1e-4 holds it within 3.5x, and a sum a quarter of
+# its size falls out of it), and a space factor in (0, 1] at every output; --estimate
+# needs p >= 6 (exit 2, no output); a companion stopped by the volume bound moves two degrees up; an
 # interrupted run resumes its estimate: /state and the companion bit for
 # bit, the moved states to round-off (they are stored as x + G and G is recovered by a
 # subtraction); imex2's migration time error at tol 1e-3, which the migration drift
@@ -50,7 +51,7 @@ h5dump -A 0 -y -w 0 -m '%.17g' -d '/state/x' est.h5 | sed -n '/DATA {/,/}/p' | t
 h5dump -A 0 -y -w 0 -m '%.17g' -d '/estimate/time/x' est.h5 | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]' > xg.txt
 paste x.txt xg.txt | awk -v nc=243 '{ d = $2 - $1; d = d < 0 ? -d : d; r = int((NR - 1) / nc)
 	if (r == 0 && d > m0) m0 = d; if (r == 10 && d > m1) m1 = d }
-	END { printf "row 0: %.3g, last row: %.3g\n", m0, m1; exit !(NR == 11 * nc && m0 == 0 && m1 > 1e-9 && m1 < 1e-3) }' > log
+	END { printf "row 0: %.3g, last row: %.3g\n", m0, m1; exit !(NR == 11 * nc && m0 == 0 && m1 > 1e-5 && m1 < 1e-4) }' > log
 report $? "moved states: row 0 the initial state, the last $(cat log)"
 h5dump -A 0 -y -w 0 -d /estimate/space_factor est.h5 | sed -n '/DATA {/,/}/p' | tr ',' '\n' | grep '[0-9]' |
 	awk '{ n++; if (!($1 > 0 && $1 <= 1)) bad++ } END { exit !(n == 11 && !bad) }'
@@ -78,7 +79,11 @@ else nok "its 11 space factors rewritten for degree 6"; fi
 # to the last output) against the same run at imex4, tol 1e-6 (whose own error there
 # is 7.7e-6, 0.4 % of the difference). Measured: true/estimate 0.61, estimate 1.6x the
 # true; without the drift the estimate was 1/8 of the true error. Bound: the issue's 2x
-# either way below, 30x above.
+# either way below, 30x above. The true error itself, 1.84e-3 a (382 steps), is the
+# error control's: at most 3x that. (The step's error measured 30x too small, stepper.c
+# in a scratch copy, stops this run on the volume bound at t = 6.5; accepting steps 30x
+# above --tol changes nothing that matters, 377 steps and 2.12e-3, as the step
+# proposal already aims at --tol.)
 TWO="-q --threads 1 --ca 0.15 --omega 1.6666666666666667 --t-end 7.54 --dt-out 0.1"
 check "imex2 --tol 1e-3 --estimate, two periods" shcap-step $TWO --method imex2 --tol 1e-3 --estimate -o i2.h5 m8.h5
 check "imex4 --tol 1e-6, two periods" shcap-step $TWO --method imex4 --tol 1e-6 -o i4.h5 m8.h5
@@ -88,8 +93,8 @@ echo "$(y0 i2.h5 /state/x 0) $(y0 i2.h5 /state/x $last) $(y0 i2.h5 /estimate/tim
      "$(y0 i2.h5 /estimate/time/x $last) $(y0 i4.h5 /state/x 0) $(y0 i4.h5 /state/x $last)" |
 	awk '{ tr = ($2 - $1) - ($6 - $5); es = ($4 - $3) - ($2 - $1); tr = tr < 0 ? -tr : tr
 	       es = es < 0 ? -es : es; printf "true %.3g, estimate %.3g", tr, es
-	       exit !(NF == 6 && tr > 0 && tr <= 2 * es && es <= 30 * tr) }' > log
-report $? "imex2's migration time error within the estimate's bounds: $(cat log)"
+	       exit !(NF == 6 && tr > 0 && tr <= 2 * es && es <= 30 * tr && tr <= 5.5e-3) }' > log
+report $? "imex2's migration time error within the estimate's bounds, and at most 5.5e-3 a (measured 1.84e-3): $(cat log)"
 
 # degree below 6: refused before any work
 check "shcap-mesh -p 5" shcap-mesh -q -p 5 -o m5.h5
