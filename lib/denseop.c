@@ -162,11 +162,11 @@ done:
 	return st;
 }
 
-shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
-                                   const struct shcap_scene *scene)
+/* An operator of size n with its storage: L, Z, T (n x n each) and two n-vectors in one
+ * block. NULL with shcap_errmsg() when there is no memory. */
+static shcap_denseop *denseop_new(size_t n)
 {
 	shcap_denseop *d = calloc(1, sizeof *d);
-	size_t n = 3 * shcap_sht_ncoef(p);
 
 	if (!d || !(d->L = malloc((3 * n * n + 2 * n) * sizeof(double)))) {
 		free(d);
@@ -176,6 +176,16 @@ shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
 	d->n = n;
 	d->Z = d->L + n * n, d->T = d->Z + n * n;
 	d->w = d->T + n * n, d->y = d->w + n;
+	return d;
+}
+
+shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
+                                   const struct shcap_scene *scene)
+{
+	shcap_denseop *d = denseop_new(3 * shcap_sht_ncoef(p));
+
+	if (!d)
+		return NULL;
 	if (measure(d, p, q, ref, scene) || schur(d)) {
 		shcap_denseop_free(d);
 		return NULL;
@@ -186,16 +196,10 @@ shcap_denseop *shcap_denseop_alloc(int p, int q, const double *ref,
 shcap_denseop *shcap_denseop_from(size_t n, const double *LZT, double scale, double max_rate,
                                   long evals)
 {
-	shcap_denseop *d = calloc(1, sizeof *d);
+	shcap_denseop *d = denseop_new(n);
 
-	if (!d || !(d->L = malloc((3 * n * n + 2 * n) * sizeof(double)))) {
-		free(d);
-		shcap_error(SHCAP_ENOMEM, "no memory for the reference operator (%zu x %zu)", n, n);
+	if (!d)
 		return NULL;
-	}
-	d->n = n;
-	d->Z = d->L + n * n, d->T = d->Z + n * n;
-	d->w = d->T + n * n, d->y = d->w + n;
 	memcpy(d->L, LZT, 3 * n * n * sizeof *d->L);
 	/* L = Z T Zᵀ at another Ca: L and T scale, Z stays (scale 1 leaves every bit) */
 	for (size_t i = 0; scale != 1 && i < n * n; i++)
