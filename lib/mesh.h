@@ -61,6 +61,21 @@ struct shcap_mesh_spec {
 	double ref_axes[2];    /* reference spheroid: A across the axis, C along it (units a) */
 };
 
+/* Several bodies (shcap(5) /mesh): each has its own shape, size, axis, centre and
+ * reference, all share the degree p and factor u. Body b's coefficients are the 3 ncoef
+ * doubles at b * 3 ncoef of ref and x0 (body after body, each component-major as
+ * above), the layout of /mesh/position, /mesh/reference and /state/x [3 nbody][ncoef]. */
+#define SHCAP_MESH_BODIES_MAX 1024
+struct shcap_mesh_body {
+	double radius;          /* r: radius of the reference sphere, or volume-equivalent */
+	double centre[3];       /* initial centre (units a) */
+	int shape;              /* enum shcap_mesh_shape */
+	double axes[3];         /* half extents along x, y, z, as shcap_mesh.axes */
+	int axis;               /* 0 x, 1 y, 2 z */
+	int reference;          /* enum shcap_mesh_ref */
+	double ref_axes[2];     /* reference spheroid A, C; 0 for the other references */
+};
+
 typedef struct shcap_mesh {
 	int p, u, q;            /* degree, upsampling factor, fine degree q = u p */
 	int nlat, nlon;         /* grid of degree p: p+1 Gauss-Legendre x 2p+2 */
@@ -73,8 +88,12 @@ typedef struct shcap_mesh {
 	int axis;               /* pole and symmetry axis, 0 x, 1 y, 2 z (never the default) */
 	int reference;          /* enum shcap_mesh_ref */
 	double ref_axes[2];     /* reference spheroid A, C; 0 for the other references */
-	double *ref;            /* 3 ncoef: reference shape coefficients */
-	double *x0;             /* 3 ncoef: initial position coefficients */
+	double *ref;            /* 3 ncoef nbody: reference shape coefficients */
+	double *x0;             /* 3 ncoef nbody: initial position coefficients */
+	/* The bodies: nbody >= 1 of them; the one-body fields above (radius, height, shape,
+	 * axes, axis, reference, ref_axes) are body 0's, height its centre's y. */
+	int nbody;
+	struct shcap_mesh_body *body; /* nbody */
 	double *cos_theta, *weights;           /* nlat: grid nodes cos t_j and Gauss weights */
 	double *cos_theta_fine, *weights_fine; /* nlat_fine: the same on the fine grid */
 } shcap_mesh;
