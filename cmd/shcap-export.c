@@ -182,42 +182,54 @@ static size_t *profile_states(shcap_h5 *f, const struct shcap_export_input *in,
 	return s;
 }
 
-/* Profiles of the chosen states: npts points each, computed before any output. */
+/* Profiles of the chosen states, of each body: npts points each, computed before any
+ * output; state k's body b at (k nbody + b) npts 5. */
 static double *profiles(shcap_h5 *f, const struct shcap_export_input *in, const size_t *s,
                         size_t ns, size_t npts, double *tk)
 {
-	const size_t nc = 3 * in->mesh->ncoef;
-	double *buf = malloc(ns * npts * 5 * sizeof *buf), *x = malloc(nc * sizeof *x);
+	const size_t nb = (size_t)in->nbody, nc = 3 * in->mesh->ncoef;
+	double *buf = malloc(ns * nb * npts * 5 * sizeof *buf), *x = malloc(nb * nc * sizeof *x);
 	int st;
 
 	if (!buf || !x)
 		tool_die(SHCAP_ENOMEM, NULL, "out of memory");
 	for (size_t k = 0; k < ns; k++) {
-		double *b = buf + k * npts * 5;
-		if ((st = shcap_state_read(f, in->mesh->ncoef, s[k], &tk[k], x, NULL, NULL)))
+		/* a state of several bodies read as one of nb ncoef coefficients a row */
+		if ((st = shcap_state_read(f, nb * in->mesh->ncoef, s[k], &tk[k], x, NULL, NULL)))
 			tool_die(st, shcap_h5_name(f), NULL);
-		if ((st = shcap_export_profile(in->mesh->p, x, npts, b, b + npts, b + 2 * npts)))
-			tool_die(st, shcap_h5_name(f), "state %zu (t = %g): %s", s[k], tk[k],
-			         shcap_errmsg());
+		for (size_t b = 0; b < nb; b++) {
+			double *p = buf + (k * nb + b) * npts * 5;
+			if ((st = shcap_export_profile(in->mesh->p, x + b * nc, npts, p, p + npts,
+			                               p + 2 * npts)) && nb == 1)
+				tool_die(st, shcap_h5_name(f), "state %zu (t = %g): %s", s[k], tk[k],
+				         shcap_errmsg());
+			else if (st)
+				tool_die(st, shcap_h5_name(f), "state %zu (t = %g), body %zu: %s", s[k],
+				         tk[k], b + 1, shcap_errmsg());
+		}
 	}
 	free(x);
 	return buf;
 }
 
-/* One block per state, blocks separated by two blank lines (gnuplot's index). */
+/* One block per state (and body), blocks separated by two blank lines (gnuplot's
+ * index); several bodies get a column body (1..N) after state. */
 static void print_profiles(const double *buf, const size_t *s, const double *tk, size_t ns,
-                           size_t npts)
+                           size_t nb, size_t npts)
 {
-	puts("t\tstate\tphi\ttheta\tx\ty\tz");
-	for (size_t k = 0; k < ns; k++) {
-		const double *th = buf + k * npts * 5, *ph = th + npts, *xyz = th + 2 * npts;
-		if (k)
+	puts(nb > 1 ? "t\tstate\tbody\tphi\ttheta\tx\ty\tz" : "t\tstate\tphi\ttheta\tx\ty\tz");
+	for (size_t kb = 0; kb < ns * nb; kb++) {
+		const double *th = buf + kb * npts * 5, *ph = th + npts, *xyz = th + 2 * npts;
+		size_t k = kb / nb;
+		if (kb)
 			fputs("\n\n", stdout);
 		for (size_t i = 0; i <= npts; i++) {
 			size_t j = i % npts; /* the first point again closes the curve */
-			printf("%.12g\t%zu\t%.12g\t%.12g\t%.12g\t%.12g\t%.3g\n", tk[k], s[k],
-			       i == npts ? 2 * M_PI : ph[j], th[j], xyz[3 * j], xyz[3 * j + 1],
-			       xyz[3 * j + 2]);
+			printf("%.12g\t%zu\t", tk[k], s[k]);
+			if (nb > 1)
+				printf("%zu\t", kb % nb + 1);
+			printf("%.12g\t%.12g\t%.12g\t%.12g\t%.3g\n", i == npts ? 2 * M_PI : ph[j],
+			       th[j], xyz[3 * j], xyz[3 * j + 1], xyz[3 * j + 2]);
 		}
 	}
 }
@@ -282,7 +294,7 @@ int main(int argc, char **argv)
 	if (a.xmf)
 		write_export(f, &in, &a, argc, argv);
 	if (a.ntimes)
-		print_profiles(prof, states, tk, a.ntimes, npts);
+		print_profiles(prof, states, tk, a.ntimes, (size_t)in.nbody, npts);
 	shcap_h5_close(f);
 	shcap_export_input_free(&in);
 	free(a.times), free(a.xmf), free(a.fields);

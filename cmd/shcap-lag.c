@@ -3,6 +3,7 @@
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "h5io.h"
@@ -21,7 +22,9 @@ static const char help[] =
 	"    ca omega height d_hat_peak phase_lag u_lat_mean dN_mean periods_used\n"
 	"after a header line (see shcap-lag(1)); a run of shcap-step --estimate adds\n"
 	"    d_hat_peak_err phase_lag_err u_lat_mean_err dN_mean_err\n"
-	"the estimated absolute errors.\n"
+	"the estimated absolute errors. Several bodies: one line per body, a first column\n"
+	"body (1..N), and for a pair pair_drift_x pair_drift_y pair_drift_z last, the\n"
+	"net change of their relative position per period.\n"
 	"\n"
 	"      --skip-periods=N     periods taken as transient (default 1)\n"
 	"      --auto               detect the transient: it ends with the first period\n"
@@ -113,12 +116,19 @@ static void write_output(const struct opts *o, shcap_h5 *f, const struct shcap_l
 	tool_commit(g);
 }
 
-static void print_line(int header, const struct shcap_lag_input *in,
-                       const struct shcap_lag_result *r, const struct shcap_lag_error *err)
+/* body: 0 for one body (today's line), else the body's number, a first column; pair:
+ * the pair's drift, last columns (NULL: none). */
+static void print_line(int header, int body, const struct shcap_lag_input *in,
+                       const struct shcap_lag_result *r, const struct shcap_lag_error *err,
+                       const struct shcap_lag_pair *pair)
 {
 	if (header)
-		printf("ca\tomega\theight\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
-		       "%s\n", err ? "\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err" : "");
+		printf("%sca\tomega\theight\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
+		       "%s%s\n", body ? "body\t" : "",
+		       err ? "\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err" : "",
+		       pair ? "\tpair_drift_x\tpair_drift_y\tpair_drift_z" : "");
+	if (body)
+		printf("%d\t", body);
 	print_num("", in->ca);
 	print_num("\t", in->omega);
 	print_num("\t", in->height);
@@ -133,7 +143,64 @@ static void print_line(int header, const struct shcap_lag_input *in,
 		print_num("\t", err->u_lat_mean);
 		print_num("\t", err->dN_mean);
 	}
+	for (int c = 0; pair && c < 3; c++)
+		print_num("\t", pair->drift[c]);
 	putchar('\n');
+}
+
+static void note_transient(const char *who, double omega, const struct shcap_lag_result *r)
+{
+	if (omega == 0)
+		tool_note("%ssteady shear: D^ at t = %g, means over t = %g to %g; phase lag undefined",
+		          who, r->t_end, r->t_start, r->t_end);
+	else
+		tool_note("%stransient: %d period%s (%s); %d whole period%s from t = %g, %d peaks",
+		          who, r->skip_periods, r->skip_periods == 1 ? "" : "s",
+		          r->auto_skip ? "detected" : "given", r->periods, r->periods == 1 ? "" : "s",
+		          r->t_start, r->n_peaks);
+}
+
+/* Several bodies: each analysed as one, a line each; a pair's drift. */
+static void lag_bodies(const struct opts *o, shcap_h5 *f, const struct shcap_lag_input *in,
+                       int argc, char **argv)
+{
+	const int nb = in->nbody;
+	struct shcap_lag_result *r = calloc((size_t)nb, sizeof *r);
+	struct shcap_lag_error *err = calloc((size_t)nb, sizeof *err);
+	struct shcap_lag_pair pair;
+	int st, has_pair = nb == 2 && in->relative;
+
+	if (!r || !err)
+		tool_die(SHCAP_ENOMEM, NULL, "out of memory for %d bodies", nb);
+	for (int b = 0; b < nb; b++) {
+		struct shcap_lag_input one;
+		shcap_lag_body(in, b, &one);
+		if ((st = shcap_lag_analyse(&one.series, &o->par, &r[b])))
+			tool_die(st, shcap_h5_name(f), "body %d: %s", b + 1, shcap_errmsg());
+		if (in->has_estimate && (st = shcap_lag_estimate(&one, &o->par, &r[b], &err[b])))
+			fprintf(stderr, "%s: %s: body %d: error estimate: %s; the errors are nan\n",
+			        tool_name, shcap_h5_name(f), b + 1, shcap_errmsg());
+	}
+	if (has_pair && (st = shcap_lag_pair(in, r, &pair)))
+		tool_die(st, shcap_h5_name(f), NULL);
+	if (o->out) {
+		shcap_h5 *g = tool_create(o->out);
+		if ((st = shcap_lag_write_bodies(f, in, &o->par, r, in->has_estimate ? err : NULL,
+		                                 has_pair ? &pair : NULL, g)) ||
+		    (st = shcap_h5_stamp(g, f, argc, argv)))
+			tool_die(st, shcap_h5_name(g), NULL);
+		tool_commit(g);
+	}
+	for (int b = 0; b < nb; b++) {
+		struct shcap_lag_input one;
+		char who[32];
+		shcap_lag_body(in, b, &one);
+		print_line(o->header && b == 0, b + 1, &one, &r[b], in->has_estimate ? &err[b] : NULL,
+		           has_pair ? &pair : NULL);
+		snprintf(who, sizeof who, "body %d: ", b + 1);
+		note_transient(who, in->omega, &r[b]);
+	}
+	free(r), free(err);
 }
 
 int main(int argc, char **argv)
@@ -153,6 +220,12 @@ int main(int argc, char **argv)
 	if ((st = shcap_lag_read(f, &in)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	o.par.omega = in.omega;
+	if (in.nbody > 1) {
+		lag_bodies(&o, f, &in, argc, argv);
+		shcap_h5_close(f);
+		shcap_lag_input_free(&in);
+		return 0;
+	}
 	if ((st = shcap_lag_analyse(&in.series, &o.par, &r)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	/* a companion that cannot be analysed leaves the errors nan, the results stand */
@@ -161,15 +234,8 @@ int main(int argc, char **argv)
 		        shcap_h5_name(f), shcap_errmsg());
 	if (o.out)
 		write_output(&o, f, &in, &r, in.has_estimate ? &err : NULL, argc, argv);
-	print_line(o.header, &in, &r, in.has_estimate ? &err : NULL);
-	if (in.omega == 0)
-		tool_note("steady shear: D^ at t = %g, means over t = %g to %g; phase lag undefined",
-		          r.t_end, r.t_start, r.t_end);
-	else
-		tool_note("transient: %d period%s (%s); %d whole period%s from t = %g, %d peaks",
-		          r.skip_periods, r.skip_periods == 1 ? "" : "s",
-		          r.auto_skip ? "detected" : "given", r.periods, r.periods == 1 ? "" : "s",
-		          r.t_start, r.n_peaks);
+	print_line(o.header, 0, &in, &r, in.has_estimate ? &err : NULL, NULL);
+	note_transient("", in.omega, &r);
 	shcap_h5_close(f);
 	shcap_lag_input_free(&in);
 	return 0;

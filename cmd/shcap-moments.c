@@ -79,9 +79,10 @@ static void write_output(const char *out, shcap_h5 *f,
 	shcap_h5 *g = tool_create(out);
 	int st;
 
+	const size_t n = src->nt * src->nbody;
 	if ((st = shcap_moments_write(f, src, res, keep, g)) ||
-	    (est->complete && (st = shcap_moments_estimate_write(src, est, res, res + src->nt,
-	                                                         res + 2 * src->nt, g))) ||
+	    (est->complete && (st = shcap_moments_estimate_write(src, est, res, res + n,
+	                                                         res + 2 * n, g))) ||
 	    (st = shcap_h5_stamp(g, f, argc, argv)))
 		tool_die(st, shcap_h5_name(g), NULL);
 	tool_commit(g);
@@ -109,17 +110,30 @@ static void measure_estimate(shcap_h5 *f, struct shcap_moments_estimate *est,
 	}
 }
 
+/* ", of 2 bodies" for several, "" for one (today's line). */
+static const char *bodies_note(const struct shcap_moments_source *src)
+{
+	static char s[32];
+
+	if (src->nbody == 1)
+		return "";
+	snprintf(s, sizeof s, " of %d bodies", src->nbody);
+	return s;
+}
+
 static const char *const xyz[] = { "x", "y", "z" };
 static const int sym[6][2] = { { 0, 0 }, { 0, 1 }, { 0, 2 }, { 1, 1 }, { 1, 2 }, { 2, 2 } };
 
-/* The columns of q, NAME or NAME_x... (the stresslet NAME_xx, xy, xz, yy, yz, zz), each
- * with suffix. */
+/* The columns of q, NAME or NAME_x... (the stresslet NAME_xx, xy, xz, yy, yz, zz; the
+ * gap's pair NAME_1, NAME_2), each with suffix. */
 static void print_names(const struct shcap_moments_quantity *q, const char *suffix,
                         const char **sep)
 {
 	for (int c = 0; c < (q->ncomp == 9 ? 6 : q->ncomp); c++, *sep = "\t") {
 		printf("%s%s", *sep, q->name);
-		if (q->ncomp == 3)
+		if (q->ncomp == 2)
+			printf("_%d", c + 1);
+		else if (q->ncomp == 3)
 			printf("_%s", xyz[c]);
 		else if (q->ncomp == 9)
 			printf("_%s%s", xyz[sym[c][0]], xyz[sym[c][1]]);
@@ -175,6 +189,71 @@ static void print_tsv(const struct shcap_moments_source *src,
 	}
 }
 
+/* Several bodies, long format: t, body (1..N), the columns of one body, the suspension's
+ * totals (the same on every row of a state), then with a complete estimate the errors of
+ * the body's quantities and of the totals. One row per state and body. */
+static void print_tsv_bodies(const struct shcap_moments_source *src,
+                             const struct shcap_moments_estimate *est,
+                             const struct shcap_moments *res)
+{
+	const size_t nb = (size_t)src->nbody, n = src->nt * nb;
+	const struct shcap_moments *rs = res + n, *rt = res + 2 * n;
+	const struct shcap_moments_quantity *Q = shcap_moments_quantities;
+	const struct shcap_moments_quantity *T = shcap_moments_total_quantities;
+	const char *sep = "";
+	size_t i, b, j;
+
+	print_names(&Q[0], "", &sep);
+	printf("\tbody");
+	for (j = 1; j < shcap_moments_nquantities; j++)
+		print_names(&Q[j], "", &sep);
+	for (j = 0; j < shcap_moments_total_nquantities; j++)
+		print_names(&T[j], "", &sep);
+	for (j = 0; j < shcap_moments_nquantities && est->complete; j++)
+		if (shcap_moments_has_error(&Q[j]))
+			print_names(&Q[j], "_err", &sep);
+	for (j = 0; j < shcap_moments_total_nquantities && est->complete; j++)
+		if (shcap_moments_total_has_error(&T[j]))
+			print_names(&T[j], "_err", &sep);
+	putchar('\n');
+	for (i = 0; i < src->nt; i++) {
+		struct shcap_moments_total tot, tots, tott;
+		shcap_moments_total(src, res, i, &tot);
+		if (est->complete) {
+			shcap_moments_total(src, rs, i, &tots);
+			shcap_moments_total(src, rt, i, &tott);
+		}
+		for (b = 0; b < nb; b++) {
+			const struct shcap_moments *r = &res[i * nb + b];
+			sep = "";
+			print_values(&Q[0], &r->t, 1, &sep);
+			printf("\t%zu", b + 1);
+			for (j = 1; j < shcap_moments_nquantities; j++)
+				print_values(&Q[j], (const double *)((const char *)r + Q[j].offset),
+				             shcap_moments_available(src, &Q[j]), &sep);
+			for (j = 0; j < shcap_moments_total_nquantities; j++)
+				print_values(&T[j], (const double *)((const char *)&tot + T[j].offset),
+				             shcap_moments_total_available(src, &T[j]), &sep);
+			for (j = 0; j < shcap_moments_nquantities && est->complete; j++) {
+				double err[9];
+				if (!shcap_moments_has_error(&Q[j]))
+					continue;
+				shcap_moments_error(&Q[j], est->factor[i], r, &rs[i * nb + b],
+				                    &rt[i * nb + b], err);
+				print_values(&Q[j], err, shcap_moments_available(src, &Q[j]), &sep);
+			}
+			for (j = 0; j < shcap_moments_total_nquantities && est->complete; j++) {
+				double err[9];
+				if (!shcap_moments_total_has_error(&T[j]))
+					continue;
+				shcap_moments_total_error(&T[j], est->factor[i], &tot, &tots, &tott, err);
+				print_values(&T[j], err, shcap_moments_total_available(src, &T[j]), &sep);
+			}
+			putchar('\n');
+		}
+	}
+}
+
 int main(int argc, char **argv)
 {
 	const char *out = NULL, *inpath = "-";
@@ -182,6 +261,7 @@ int main(int argc, char **argv)
 	struct shcap_moments_source src;
 	struct shcap_moments_estimate est;
 	struct shcap_moments *res;
+	size_t nres;
 	shcap_h5 *f;
 
 	tool_init(argv[0], usage);
@@ -194,17 +274,20 @@ int main(int argc, char **argv)
 	if ((st = shcap_moments_estimate_read(f, &src, &est)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	/* the run's moments, then the companions' when there is an estimate */
-	if (!(res = calloc(est.complete ? 3 * src.nt : src.nt, sizeof *res)))
+	nres = src.nt * src.nbody;
+	if (!(res = calloc(est.complete ? 3 * nres : nres, sizeof *res)))
 		tool_die(SHCAP_ENOMEM, NULL, "out of memory for %zu states", src.nt);
 	if ((st = shcap_moments_measure(f, &src, res)))
 		tool_die(st, shcap_h5_name(f), NULL);
-	measure_estimate(f, &est, res + src.nt, res + 2 * src.nt);
+	measure_estimate(f, &est, res + nres, res + 2 * nres);
 	if (out)
 		write_output(out, f, &src, &est, res, keep, argc, argv);
-	if (tsv)
+	if (tsv && src.nbody == 1)
 		print_tsv(&src, &est, res);
-	tool_note("%s: %zu state%s, t = %g to %g%s%s%s", shcap_h5_name(f), src.nt,
-	          src.nt == 1 ? "" : "s", res[0].t, res[src.nt - 1].t,
+	else if (tsv)
+		print_tsv_bodies(&src, &est, res);
+	tool_note("%s: %zu state%s%s, t = %g to %g%s%s%s", shcap_h5_name(f), src.nt,
+	          src.nt == 1 ? "" : "s", bodies_note(&src), res[0].t, res[nres - 1].t,
 	          src.has_u ? "" : "; no velocity",
 	          !src.has_scene ? "; no scene, so no stresslet"
 	          : src.par.scene.lambda != 1 && !src.has_u ? ", so no stresslet (lambda != 1)" : "",

@@ -95,7 +95,14 @@ void shcap_export_free(shcap_export *e)
 
 shcap_export *shcap_export_alloc(const shcap_mesh *mesh, int law, double skalak_c)
 {
+	return shcap_export_alloc_body(mesh, 0, law, skalak_c);
+}
+
+shcap_export *shcap_export_alloc_body(const shcap_mesh *mesh, int b, int law,
+                                      double skalak_c)
+{
 	shcap_export *e = calloc(1, sizeof *e);
+	const double *ref = mesh->ref + (size_t)b * 3 * mesh->ncoef;
 	size_t nn;
 
 	if (!e) {
@@ -106,7 +113,7 @@ shcap_export *shcap_export_alloc(const shcap_mesh *mesh, int law, double skalak_
 	e->q = mesh->q;
 	e->ncp = shcap_sht_ncoef(e->p);
 	e->ncq = shcap_sht_ncoef(e->q);
-	if (!(e->membrane = shcap_membrane_alloc(e->p, e->q, mesh->ref, law, skalak_c)) ||
+	if (!(e->membrane = shcap_membrane_alloc(e->p, e->q, ref, law, skalak_c)) ||
 	    !(e->fine = shcap_sht_alloc(e->q)))
 		goto fail;
 	e->nlat = shcap_sht_nlat(e->fine);
@@ -332,6 +339,23 @@ void shcap_export_input_free(struct shcap_export_input *in)
 	in->mesh = NULL;
 }
 
+/* Dataset path holds nt states of nbody bodies: [nt][3][ncoef] for one (lib/state's
+ * check and message), [nt][3 nbody][ncoef] for several. */
+static int rows_check(shcap_h5 *f, const char *path, size_t nt, int nbody, size_t ncoef)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	int rank, st;
+
+	if (nbody == 1)
+		return shcap_state_check(f, path, nt, ncoef);
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 3 || dims[0] != nt || dims[1] != 3 * (size_t)nbody || dims[2] != ncoef)
+		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
+		                   "%zux%dx%zu (%d bodies)", path, nt, 3 * nbody, ncoef, nbody);
+	return 0;
+}
+
 int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 {
 	int st;
@@ -351,10 +375,11 @@ int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 		st = shcap_error(SHCAP_EFORMAT, "/state holds no states");
 		goto fail;
 	}
-	if ((st = shcap_state_check(run, "/state/x", in->nt, in->mesh->ncoef)))
+	in->nbody = in->mesh->nbody > 0 ? in->mesh->nbody : 1;
+	if ((st = rows_check(run, "/state/x", in->nt, in->nbody, in->mesh->ncoef)))
 		goto fail;
 	in->has_u = shcap_h5_has(run, "/state/u");
-	if (in->has_u && (st = shcap_state_check(run, "/state/u", in->nt, in->mesh->ncoef)))
+	if (in->has_u && (st = rows_check(run, "/state/u", in->nt, in->nbody, in->mesh->ncoef)))
 		goto fail;
 	return 0;
 fail:
@@ -455,37 +480,47 @@ static void write_xdmf(FILE *out, const shcap_export *e, const struct shcap_expo
 
 	fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
 	      "<Xdmf Version=\"3.0\">\n"
-	      "  <Domain>\n"
-	      "    <Grid Name=\"capsule\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
-	      out);
-	for (size_t i = 0; i < nex; i++) {
-		char g[64];
-		snprintf(g, sizeof g, "/surface/%06zu", ex[i].state);
-		fprintf(out, "      <Grid Name=\"capsule %06zu\" GridType=\"Uniform\">\n"
-		        "        <Time Value=\"", ex[i].state);
-		print_exact(out, ex[i].t);
-		fprintf(out, "\"/>\n"
-		        "        <Topology TopologyType=\"Mixed\" NumberOfElements=\"%zu\">\n",
-		        e->ncells);
-		d1[0] = e->ntopo;
-		data_item(out, "          ", ref, "/surface/topology", 1, d1, 1);
-		fputs("        </Topology>\n"
-		      "        <Geometry GeometryType=\"XYZ\">\n", out);
-		d2[0] = nn, d2[1] = 3;
-		snprintf(g, sizeof g, "/surface/%06zu/position", ex[i].state);
-		data_item(out, "          ", ref, g, 2, d2, 0);
-		fputs("        </Geometry>\n", out);
-		snprintf(g, sizeof g, "/surface/%06zu", ex[i].state);
-		if (in->has_u)
-			attribute(out, ref, g, "velocity", "Vector", nn, 3);
-		attribute(out, ref, g, "load", "Vector", nn, 3);
-		attribute(out, ref, g, "load_normal", "Scalar", nn, 1);
-		attribute(out, ref, g, "tension", "Tensor6", nn, 6);
-		attribute(out, ref, g, "tension_max", "Scalar", nn, 1);
-		attribute(out, ref, g, "tension_min", "Scalar", nn, 1);
-		fputs("      </Grid>\n", out);
+	      "  <Domain>\n", out);
+	/* one temporal collection per body: "capsule" for one (every older export), "body B"
+	 * for several, each a block of its own in ParaView */
+	for (int b = 0; b < in->nbody; b++) {
+		char name[32], sub[32] = "";
+		if (in->nbody == 1)
+			snprintf(name, sizeof name, "capsule");
+		else {
+			snprintf(name, sizeof name, "body %d", b + 1);
+			snprintf(sub, sizeof sub, "/body_%d", b + 1);
+		}
+		fprintf(out, "    <Grid Name=\"%s\" GridType=\"Collection\" "
+		        "CollectionType=\"Temporal\">\n", name);
+		for (size_t i = 0; i < nex; i++) {
+			char g[64];
+			fprintf(out, "      <Grid Name=\"%s %06zu\" GridType=\"Uniform\">\n"
+			        "        <Time Value=\"", name, ex[i].state);
+			print_exact(out, ex[i].t);
+			fprintf(out, "\"/>\n"
+			        "        <Topology TopologyType=\"Mixed\" NumberOfElements=\"%zu\">\n",
+			        e->ncells);
+			d1[0] = e->ntopo;
+			data_item(out, "          ", ref, "/surface/topology", 1, d1, 1);
+			fputs("        </Topology>\n"
+			      "        <Geometry GeometryType=\"XYZ\">\n", out);
+			d2[0] = nn, d2[1] = 3;
+			snprintf(g, sizeof g, "/surface/%06zu%s/position", ex[i].state, sub);
+			data_item(out, "          ", ref, g, 2, d2, 0);
+			fputs("        </Geometry>\n", out);
+			snprintf(g, sizeof g, "/surface/%06zu%s", ex[i].state, sub);
+			if (in->has_u)
+				attribute(out, ref, g, "velocity", "Vector", nn, 3);
+			attribute(out, ref, g, "load", "Vector", nn, 3);
+			attribute(out, ref, g, "load_normal", "Scalar", nn, 1);
+			attribute(out, ref, g, "tension", "Tensor6", nn, 6);
+			attribute(out, ref, g, "tension_max", "Scalar", nn, 1);
+			attribute(out, ref, g, "tension_min", "Scalar", nn, 1);
+			fputs("      </Grid>\n", out);
+		}
+		fputs("    </Grid>\n", out);
 	}
-	fputs("    </Grid>\n", out);
 	/* The wall does not move, but ParaView's Xdmf3 reader drops a grid without a time
 	 * beside temporal ones: the same rectangle at every time. */
 	if (in->par.scene.wall)
@@ -626,16 +661,33 @@ static int write_flow(shcap_h5 *out, const struct shcap_export_input *in,
 	return st;
 }
 
+/* The handles of the nb bodies, each with its reference and the scene's bending. */
+static int alloc_bodies(const struct shcap_export_input *in, shcap_export **e)
+{
+	const shcap_mesh *m = in->mesh;
+
+	for (int b = 0; b < in->nbody; b++) {
+		if (!(e[b] = shcap_export_alloc_body(m, b, in->par.scene.law, in->par.scene.skalak_c)))
+			return SHCAP_ENOMEM;
+		/* the load exported is the whole of it: the membrane's and the bending load */
+		if (in->par.scene.kb > 0 &&
+		    !(e[b]->bend = shcap_bending_alloc(m->p, m->q, in->par.scene.kb, in->par.scene.c0)))
+			return SHCAP_ENOMEM;
+	}
+	return 0;
+}
+
 int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_t every,
                        shcap_h5 *out, const char *ref, FILE *xmf,
                        struct shcap_export_report *report)
 {
 	const shcap_mesh *m = in->mesh;
+	const int nb = in->nbody;
 	const size_t nc = 3 * m->ncoef;
 	const size_t nex = every ? (in->nt + every - 1) / every : 0;
-	shcap_export *e = NULL;
+	shcap_export **e = calloc((size_t)nb, sizeof *e);
 	struct exported *ex = malloc((nex ? nex : 1) * sizeof *ex);
-	double *x = malloc(2 * nc * sizeof *x), *u = x ? x + nc : NULL;
+	double *x = malloc(2 * nc * nb * sizeof *x), *u = x ? x + nc * nb : NULL;
 	double lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY };
 	size_t len, dims[1];
 	const int *topo;
@@ -646,38 +698,30 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 		st = shcap_error(SHCAP_EINVAL, "every must be at least 1");
 		goto done;
 	}
-	if (!ex || !x) {
+	if (!e || !ex || !x) {
 		st = shcap_error(SHCAP_ENOMEM, "no memory for the export");
 		goto done;
 	}
-	if (!(e = shcap_export_alloc(m, in->par.scene.law, in->par.scene.skalak_c))) {
-		st = SHCAP_ENOMEM;
+	if ((st = alloc_bodies(in, e)))
 		goto done;
-	}
-	/* the load exported is the whole of it: the membrane's and the bending load */
-	if (in->par.scene.kb > 0 &&
-	    !(e->bend = shcap_bending_alloc(m->p, m->q, in->par.scene.kb, in->par.scene.c0))) {
-		st = SHCAP_ENOMEM;
-		goto done;
-	}
 	if ((st = shcap_h5_copy(run, "/mesh", out)) || (st = shcap_h5_copy(run, "/scene", out)) ||
 	    (st = shcap_h5_mkgroup(out, "/surface")))
 		goto done;
-	topo = shcap_export_topology(e, &len);
+	topo = shcap_export_topology(e[0], &len);
 	dims[0] = len;
 	if ((st = write_ints(out, "/surface/topology", 1, dims, topo)) ||
 	    (st = shcap_h5_set_int(out, "/surface", "degree", m->p, NULL)) ||
 	    (st = shcap_h5_set_int(out, "/surface", "fine_degree", m->q, NULL)) ||
-	    (st = shcap_h5_set_int(out, "/surface", "nnodes", (long)e->nnodes, NULL)) ||
-	    (st = shcap_h5_set_int(out, "/surface", "ncells", (long)e->ncells, NULL)) ||
+	    (st = shcap_h5_set_int(out, "/surface", "nnodes", (long)e[0]->nnodes, NULL)) ||
+	    (st = shcap_h5_set_int(out, "/surface", "ncells", (long)e[0]->ncells, NULL)) ||
 	    (st = shcap_h5_set_int(out, "/surface", "exported", (long)nex, NULL)) ||
-	    (st = shcap_h5_set_int(out, "/surface", "every", (long)every, NULL)))
+	    (st = shcap_h5_set_int(out, "/surface", "every", (long)every, NULL)) ||
+	    (nb > 1 && (st = shcap_h5_set_int(out, "/surface", "bodies", nb, NULL))))
 		goto done;
 	for (size_t k = 0; k < nex; k++) {
-		struct shcap_export_fields fl;
-		char g[64];
 		ex[k].state = k * every;
-		if ((st = shcap_state_read(run, m->ncoef, ex[k].state, &ex[k].t, x,
+		/* a state of several bodies read as one of nb ncoef coefficients a row */
+		if ((st = shcap_state_read(run, nb * m->ncoef, ex[k].state, &ex[k].t, x,
 		                           in->has_u ? u : NULL, NULL)))
 			goto done;
 		ex[k].gamma = shcap_scene_shear(&in->par.scene, ex[k].t);
@@ -685,20 +729,30 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 		ex[k].velocity_units = shcap_scene_units(&in->par.scene, SHCAP_U_VELOCITY);
 		ex[k].load_units = shcap_scene_units(&in->par.scene, SHCAP_U_LOAD);
 		ex[k].tension_units = shcap_scene_units(&in->par.scene, SHCAP_U_TENSION);
-		if ((st = shcap_export_eval(e, x, in->has_u ? u : NULL, &fl))) {
-			st = shcap_error(st, "state %zu (t = %g): %s", ex[k].state, ex[k].t,
-			                 shcap_errmsg());
-			goto done;
-		}
-		for (size_t i = 0; i < e->nnodes; i++)
-			for (int c = 0; c < 3; c++) {
-				double v = fl.position[3 * i + c];
-				lo[c] = v < lo[c] ? v : lo[c];
-				hi[c] = v > hi[c] ? v : hi[c];
+		for (int b = 0; b < nb; b++) {
+			struct shcap_export_fields fl;
+			char g[64], body[32] = "";
+			if (nb > 1)
+				snprintf(body, sizeof body, ", body %d", b + 1);
+			if ((st = shcap_export_eval(e[b], x + b * nc, in->has_u ? u + b * nc : NULL,
+			                            &fl))) {
+				st = shcap_error(st, "state %zu (t = %g%s): %s", ex[k].state, ex[k].t, body,
+				                 shcap_errmsg());
+				goto done;
 			}
-		snprintf(g, sizeof g, "/surface/%06zu", ex[k].state);
-		if ((st = write_state(out, g, e, &fl, &ex[k])))
-			goto done;
+			for (size_t i = 0; i < e[b]->nnodes; i++)
+				for (int c = 0; c < 3; c++) {
+					double v = fl.position[3 * i + c];
+					lo[c] = v < lo[c] ? v : lo[c];
+					hi[c] = v > hi[c] ? v : hi[c];
+				}
+			if (nb > 1)
+				snprintf(g, sizeof g, "/surface/%06zu/body_%d", ex[k].state, b + 1);
+			else
+				snprintf(g, sizeof g, "/surface/%06zu", ex[k].state);
+			if ((st = write_state(out, g, e[b], &fl, &ex[k])))
+				goto done;
+		}
 	}
 	for (int c = 0; c < 3; c++) {
 		report->box[0][c] = lo[c] - MARGIN;
@@ -708,7 +762,7 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 		report->box[0][1] = 0;
 	if ((st = write_flow(out, in, ex, nex, report->box)))
 		goto done;
-	write_xdmf(xmf, e, in, ex, nex, ref);
+	write_xdmf(xmf, e[0], in, ex, nex, ref);
 	if (fflush(xmf) != 0 || ferror(xmf)) {
 		st = shcap_error(SHCAP_EIO, "cannot write the XDMF text: %s", strerror(errno));
 		goto done;
@@ -717,7 +771,9 @@ int shcap_export_write(shcap_h5 *run, const struct shcap_export_input *in, size_
 	report->t_first = ex[0].t;
 	report->t_last = ex[nex - 1].t;
 done:
-	shcap_export_free(e);
+	for (int b = 0; e && b < nb; b++)
+		shcap_export_free(e[b]);
+	free(e);
 	free(ex);
 	free(x);
 	return st;

@@ -30,8 +30,11 @@ enum { SHCAP_EXPORT_TRIANGLE = 4, SHCAP_EXPORT_QUAD = 5 };
 
 /* Handle for the surface of mesh (degree p, fine degree q, reference shape) with the
  * membrane law (enum shcap_membrane_law) and Skalak C of the run. NULL with
- * shcap_errmsg() on failure. */
+ * shcap_errmsg() on failure. _alloc_body: the same for body b of a mesh of several
+ * (its reference); _alloc is body 0's. */
 shcap_export *shcap_export_alloc(const shcap_mesh *mesh, int law, double skalak_c);
+shcap_export *shcap_export_alloc_body(const shcap_mesh *mesh, int b, int law,
+                                      double skalak_c);
 void shcap_export_free(shcap_export *e);
 
 size_t shcap_export_nnodes(const shcap_export *e); /* (q+1)(2q+2) + 2 */
@@ -68,15 +71,18 @@ int shcap_export_profile(int p, const double *x_coef, size_t n, double *theta,
                          double *phi, double *xyz);
 
 /* A run file checked for export: its mesh (owned, free with shcap_export_input_free),
- * scene, number of states and whether it stores velocities. */
+ * scene, number of states and whether it stores velocities; its bodies, nbody >= 1
+ * (a state's rows 3b..3b+2 are body b's, shcap(5)). */
 struct shcap_export_input {
 	shcap_mesh *mesh;
 	struct shcap_run_params par;
 	size_t nt;
 	int has_u;
+	int nbody;
 };
 /* Read /mesh and /scene of a run and check /state (at least one state, /state/x and
- * /state/u [nt][3][ncoef]). SHCAP_EFORMAT naming the problem. */
+ * /state/u [nt][3][ncoef], [nt][3 nbody][ncoef] for several bodies). SHCAP_EFORMAT
+ * naming the problem. */
 int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in);
 void shcap_export_input_free(struct shcap_export_input *in);
 
@@ -87,7 +93,8 @@ struct shcap_export_report {
 };
 
 /* Export the states 0, every, 2 every, ... of run into out (an HDF5 writer, layout in
- * shcap-export(1)) and write the XDMF text describing them to xmf; ref is the name of
+ * shcap-export(1): several bodies each in /surface/STATE/body_B, B = 1..nbody, and a
+ * temporal collection "body B" each) and write the XDMF text describing them to xmf; ref is the name of
  * out as the XDMF refers to it (normally its base name: XDMF resolves it relative to the
  * XDMF file). Returns 0 or a status with shcap_errmsg() set; on failure xmf holds an
  * incomplete text that the caller discards. */

@@ -10,6 +10,7 @@
 
 #include "estimate.h"
 #include "lag.h"
+#include "mesh.h"
 #include "status.h"
 
 #define KMAX 8       /* highest harmonic of Ω in a period fit */
@@ -536,6 +537,118 @@ static int read_group(shcap_h5 *f, const char *g, size_t n, double *buf,
 	return 0;
 }
 
+/* Column b of the nb columns of rows [n][nb][k] at v into out[n] (component c of k). */
+static void column(const double *v, size_t n, int nb, int k, int b, int c, double *out)
+{
+	for (size_t i = 0; i < n; i++)
+		out[i] = v[((size_t)i * nb + b) * k + c];
+}
+
+/* The series of the nb bodies of group g (g/t [n], d_hat and dN [n][nb], centroid
+ * [n][nb][3]) into s[nb], their arrays in buf (n + 3 n nb): t shared, then d_hat, dN
+ * and height of each body. */
+static int read_group_bodies(shcap_h5 *f, const char *g, size_t n, int nb, double *buf,
+                             struct shcap_lag_series *s)
+{
+	double *t = buf, *tmp = malloc(3 * n * nb * sizeof *tmp);
+	size_t d2[2] = { n, (size_t)nb }, d3[3] = { n, (size_t)nb, 3 };
+	char pt[96], pd[96], pN[96], pc[96];
+	int st, hasN, hasc;
+
+	if (!tmp)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
+	snprintf(pt, sizeof pt, "%s/t", g);
+	snprintf(pd, sizeof pd, "%s/d_hat", g);
+	snprintf(pN, sizeof pN, "%s/dN", g);
+	snprintf(pc, sizeof pc, "%s/centroid", g);
+	hasN = shcap_h5_has(f, pN);
+	hasc = shcap_h5_has(f, pc);
+	st = read_1d(f, pt, n, t);
+	for (int b = 0; b < nb && !st; b++) {
+		double *d = buf + n + 3 * n * b, *dN = d + n, *h = dN + n;
+		s[b] = (struct shcap_lag_series){ n, t, d, hasc ? h : NULL, hasN ? dN : NULL };
+	}
+	if (!st && !(st = shcap_h5_read_doubles(f, pd, 2, d2, tmp)))
+		for (int b = 0; b < nb; b++)
+			column(tmp, n, nb, 1, b, 0, (double *)s[b].d_hat);
+	if (!st && hasN && !(st = shcap_h5_read_doubles(f, pN, 2, d2, tmp)))
+		for (int b = 0; b < nb; b++)
+			column(tmp, n, nb, 1, b, 0, (double *)s[b].dN);
+	if (!st && hasc && !(st = shcap_h5_read_doubles(f, pc, 3, d3, tmp)))
+		for (int b = 0; b < nb; b++)
+			column(tmp, n, nb, 3, b, 1, (double *)s[b].height);
+	free(tmp);
+	return st;
+}
+
+/* Several bodies: each body's series (and its companions'), heights from /mesh/centre,
+ * a pair's relative position. */
+static int read_bodies(shcap_h5 *f, size_t n, struct shcap_lag_input *in)
+{
+	const int nb = in->nbody;
+	const size_t G = n + 3 * n * nb, d3[2] = { n, 3 }, dc[2] = { (size_t)nb, 3 };
+	double *rel, *centre;
+	int st;
+
+	in->body = calloc(3 * (size_t)nb, sizeof *in->body);
+	in->heights = malloc((size_t)nb * sizeof *in->heights);
+	in->buf = malloc(((in->has_estimate ? 3 * G + n : G) + 3 * n + 3 * (size_t)nb) *
+	                 sizeof *in->buf);
+	if (!in->body || !in->heights || !in->buf)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times of %d bodies", n, nb);
+	in->body_space = in->body + nb;
+	in->body_time = in->body_space + nb;
+	rel = in->buf + (in->has_estimate ? 3 * G + n : G);
+	centre = rel + 3 * n;
+	if ((st = read_group_bodies(f, "/moments", n, nb, in->buf, in->body)))
+		return st;
+	in->series = in->body[0];
+	if (nb == 2 && shcap_h5_has(f, "/moments/relative")) {
+		if ((st = shcap_h5_read_doubles(f, "/moments/relative", 2, d3, rel)))
+			return st;
+		in->relative = rel;
+	}
+	for (int b = 0; b < nb; b++)
+		in->heights[b] = NAN;
+	if (shcap_h5_has(f, "/mesh/centre")) {
+		if ((st = shcap_h5_read_doubles(f, "/mesh/centre", 2, dc, centre)))
+			return st;
+		for (int b = 0; b < nb; b++)
+			in->heights[b] = centre[3 * b + 1];
+	}
+	in->height = in->heights[0];
+	if (!in->has_estimate)
+		return 0;
+	if ((st = read_group_bodies(f, "/moments/estimate/space", n, nb, in->buf + G,
+	                            in->body_space)) ||
+	    (st = read_group_bodies(f, "/moments/estimate/time", n, nb, in->buf + 2 * G,
+	                            in->body_time)) ||
+	    (st = read_1d(f, "/moments/estimate/space_factor", n, in->buf + 3 * G)))
+		return st;
+	in->space = in->body_space[0];
+	in->time = in->body_time[0];
+	in->factor = in->buf + 3 * G;
+	return 0;
+}
+
+/* The number of bodies of /moments: @bodies, 1 without it (every older file). */
+static int read_nbody(shcap_h5 *f, int *nb)
+{
+	long v = 1;
+	int st;
+
+	*nb = 1;
+	if (!shcap_h5_has_attr(f, "/moments", "bodies"))
+		return 0;
+	if ((st = shcap_h5_get_int(f, "/moments", "bodies", &v)))
+		return st;
+	if (v < 1 || v > SHCAP_MESH_BODIES_MAX)
+		return shcap_error(SHCAP_EFORMAT, "/moments@bodies %ld: need 1 to %d", v,
+		                   SHCAP_MESH_BODIES_MAX);
+	*nb = (int)v;
+	return 0;
+}
+
 /* The run's series, and with /moments/estimate its companions' and the space factor. */
 static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 {
@@ -548,6 +661,10 @@ static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 		return shcap_error(SHCAP_EFORMAT, "/moments/t: need a series of 2 or more times");
 	n = dims[0];
 	in->has_estimate = shcap_h5_has(f, "/moments/estimate");
+	if ((st = read_nbody(f, &in->nbody)))
+		return st;
+	if (in->nbody > 1)
+		return read_bodies(f, n, in);
 	if (!(in->buf = malloc((in->has_estimate ? 13 : 4) * n * sizeof *in->buf)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
 	if ((st = read_group(f, "/moments", n, in->buf, &in->series)) || !in->has_estimate)
@@ -601,43 +718,112 @@ void shcap_lag_input_free(struct shcap_lag_input *in)
 	if (!in)
 		return;
 	free(in->buf);
-	in->buf = NULL;
+	free(in->body);
+	free(in->heights);
+	in->buf = in->heights = NULL;
+	in->body = in->body_space = in->body_time = NULL;
 	in->series = in->space = in->time = (struct shcap_lag_series){ 0 };
-	in->factor = NULL;
+	in->factor = in->relative = NULL;
 	in->has_estimate = 0;
+	in->nbody = 0;
 }
 
-/* /lag/peak_t, peak_d_hat, peak_lag: the peaks res averaged. */
+void shcap_lag_body(const struct shcap_lag_input *in, int b, struct shcap_lag_input *one)
+{
+	*one = *in;
+	one->buf = NULL;
+	one->body = one->body_space = one->body_time = NULL;
+	one->heights = NULL;
+	one->relative = NULL;
+	one->nbody = 1;
+	if (in->nbody < 2)
+		return;
+	one->series = in->body[b];
+	one->height = in->heights[b];
+	if (in->has_estimate) {
+		one->space = in->body_space[b];
+		one->time = in->body_time[b];
+	}
+}
+
+int shcap_lag_pair(const struct shcap_lag_input *in, const struct shcap_lag_result *res,
+                   struct shcap_lag_pair *out)
+{
+	const struct shcap_lag_series *s = &in->series;
+	const struct shcap_lag_result *r = res[1].t_start > res[0].t_start ? &res[1] : &res[0];
+	double T = r->period, ta = r->t_start, tb, eps;
+	double *y;
+	int K;
+
+	*out = (struct shcap_lag_pair){ { NAN, NAN, NAN }, NAN, NAN, 0 };
+	if (in->nbody != 2 || !in->relative)
+		return shcap_error(SHCAP_EINVAL, "no pair: %d bodies%s", in->nbody,
+		                   in->nbody == 2 ? " without /moments/relative" : "");
+	if (!(in->omega > 0)) /* steady shear: no period to divide by */
+		return 0;
+	eps = 1e-9 * T;
+	K = (int)floor((s->t[s->n - 1] - ta) / T + 1e-9);
+	if (K < 1)
+		return 0;
+	tb = ta + K * T;
+	if (!(y = malloc(s->n * sizeof *y)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", s->n);
+	for (int c = 0; c < 3; c++) {
+		for (size_t i = 0; i < s->n; i++)
+			y[i] = in->relative[3 * i + c];
+		out->drift[c] = (value_at(s->t, y, s->n, tb, eps) - value_at(s->t, y, s->n, ta, eps)) / K;
+	}
+	free(y);
+	out->t_start = ta;
+	out->t_end = tb;
+	out->periods = K;
+	return 0;
+}
+
+/* L/peak_t, peak_d_hat, peak_lag: the peaks res averaged. */
 static int write_peaks(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
-                       const struct shcap_lag_result *res, shcap_h5 *out)
+                       const struct shcap_lag_result *res, const char *L, shcap_h5 *out)
 {
 	size_t nh = 2 * (size_t)res->periods, k;
 	double *tp = malloc(3 * nh * sizeof *tp), *vp = tp + nh, *lag = vp + nh;
+	char path[64];
 	int st, n;
 
 	if (!tp)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu peaks", nh);
 	st = shcap_lag_peak_list(&in->series, par, res, tp, vp, lag, &n);
 	k = (size_t)n;
-	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_t", 1, &k, tp, "1/gamma_max");
-	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_d_hat", 1, &k, vp, "1");
-	if (!st) st = shcap_h5_write_doubles(out, "/lag/peak_lag", 1, &k, lag, "1");
+#define W(name, v, units)                                                      \
+	if (!st) {                                                             \
+		snprintf(path, sizeof path, "%s/%s", L, name);                 \
+		st = shcap_h5_write_doubles(out, path, 1, &k, v, units);       \
+	}
+	W("peak_t", tp, "1/gamma_max");
+	W("peak_d_hat", vp, "1");
+	W("peak_lag", lag, "1");
+#undef W
 	free(tp);
 	return st;
 }
 
-int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
-                    const struct shcap_lag_params *par, const struct shcap_lag_result *r,
-                    shcap_h5 *out)
+/* The groups of f that /lag's file carries. */
+static int copy_groups(shcap_h5 *f, shcap_h5 *out)
 {
 	static const char *groups[] = { "/mesh", "/scene", "/run", "/estimate", "/moments" };
-	const char *L = "/lag";
 	int st = 0;
 
 	for (size_t i = 0; i < sizeof groups / sizeof groups[0] && !st; i++)
 		if (shcap_h5_has(f, groups[i]))
 			st = shcap_h5_copy(f, groups[i], out);
-	if (!st) st = shcap_h5_mkgroup(out, L);
+	return st;
+}
+
+/* The results r of one body (in) into group L. */
+static int write_results(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
+                         const struct shcap_lag_result *r, const char *L, shcap_h5 *out)
+{
+	int st = shcap_h5_mkgroup(out, L);
+
 	if (!st) st = shcap_h5_set_double(out, L, "ca", in->ca, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "omega", in->omega, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "height", in->height, "a");
@@ -656,7 +842,47 @@ int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
 	if (!st) st = shcap_h5_set_double(out, L, "t_start", r->t_start, "1/gamma_max");
 	if (!st) st = shcap_h5_set_double(out, L, "t_end", r->t_end, "1/gamma_max");
 	if (!st && r->periods > 0)
-		st = write_peaks(in, par, r, out);
+		st = write_peaks(in, par, r, L, out);
+	return st;
+}
+
+int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
+                    const struct shcap_lag_params *par, const struct shcap_lag_result *r,
+                    shcap_h5 *out)
+{
+	int st = copy_groups(f, out);
+
+	return st ? st : write_results(in, par, r, "/lag", out);
+}
+
+static int write_error_in(const struct shcap_lag_error *err, const char *L, shcap_h5 *out);
+
+int shcap_lag_write_bodies(shcap_h5 *f, const struct shcap_lag_input *in,
+                           const struct shcap_lag_params *par,
+                           const struct shcap_lag_result *res,
+                           const struct shcap_lag_error *err,
+                           const struct shcap_lag_pair *pair, shcap_h5 *out)
+{
+	const char *L = "/lag";
+	int st = copy_groups(f, out);
+
+	if (!st) st = shcap_h5_mkgroup(out, L);
+	if (!st) st = shcap_h5_set_double(out, L, "ca", in->ca, "1");
+	if (!st) st = shcap_h5_set_double(out, L, "omega", in->omega, "1");
+	if (!st) st = shcap_h5_set_int(out, L, "bodies", in->nbody, NULL);
+	if (!st && pair)
+		st = shcap_h5_set_vector(out, L, "pair_drift", 3, pair->drift, "a");
+	if (!st && pair)
+		st = shcap_h5_set_int(out, L, "pair_periods", pair->periods, NULL);
+	for (int b = 0; b < in->nbody && !st; b++) {
+		struct shcap_lag_input one;
+		char g[32];
+		snprintf(g, sizeof g, "%s/body_%d", L, b + 1);
+		shcap_lag_body(in, b, &one);
+		st = write_results(&one, par, &res[b], g, out);
+		if (!st && err)
+			st = write_error_in(&err[b], g, out);
+	}
 	return st;
 }
 
@@ -718,7 +944,11 @@ int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_
 
 int shcap_lag_write_error(const struct shcap_lag_error *err, shcap_h5 *out)
 {
-	const char *L = "/lag";
+	return write_error_in(err, "/lag", out);
+}
+
+static int write_error_in(const struct shcap_lag_error *err, const char *L, shcap_h5 *out)
+{
 	int st = shcap_h5_set_double(out, L, "d_hat_peak_err", err->d_hat_peak, "1");
 
 	if (!st) st = shcap_h5_set_double(out, L, "phase_lag_err", err->phase_lag, "1");

@@ -115,6 +115,15 @@ struct shcap_lag_input {
 	struct shcap_lag_series space, time;
 	const double *factor;
 	double *buf;        /* owns the arrays of the series and factor */
+	/* Several bodies (/moments@bodies = nbody > 1, shcap(5)): each body's series (and
+	 * its companions'), and its height, the y of its initial centre /mesh/centre; the
+	 * fields above are body 1's. For a pair, /moments/relative [n][3], the centre of
+	 * mass of body 2 minus body 1's (NULL otherwise). One body: nbody 1, the arrays
+	 * NULL. Owned (buf and bodies). */
+	int nbody;
+	struct shcap_lag_series *body, *body_space, *body_time; /* nbody each */
+	double *heights;    /* nbody */
+	const double *relative;
 };
 
 /* Read the /moments of f: t and d_hat required ([n], n >= 2), dN and centroid ([n][3])
@@ -125,6 +134,25 @@ struct shcap_lag_input {
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in);
 /* Free what shcap_lag_read() allocated (NULL-safe, idempotent). */
 void shcap_lag_input_free(struct shcap_lag_input *in);
+/* Body b (0 .. nbody-1) of in as an input of one body, for shcap_lag_analyse(),
+ * shcap_lag_estimate() and the writers: its series, companions and height, sharing in's
+ * arrays (one owns nothing; do not free it). */
+void shcap_lag_body(const struct shcap_lag_input *in, int b, struct shcap_lag_input *one);
+
+/* A pair's net relative displacement per period: the change of the relative position
+ * r = x_c(2) - x_c(1) over the window [t_a, t_b] of whole periods after the later of the
+ * two bodies' transients (res[0], res[1] their results), divided by its periods P:
+ * (r(t_b) - r(t_a))/P, a per period, r at the window's ends as heights are (lag.h
+ * above). NaN in steady shear (no period). */
+struct shcap_lag_pair {
+	double drift[3];         /* a per period */
+	double t_start, t_end;   /* the window, 1/γ̇max */
+	int periods;             /* P */
+};
+/* Of in (nbody = 2, with relative) and its bodies' results res[2]. Returns 0, or
+ * SHCAP_EINVAL for an input that is not a pair's. */
+int shcap_lag_pair(const struct shcap_lag_input *in, const struct shcap_lag_result *res,
+                   struct shcap_lag_pair *out);
 
 /* Write into out the groups /mesh, /scene, /run and /moments of f that exist, and /lag:
  * attributes ca, omega, height, the results of res, the transient used (and the
@@ -154,5 +182,16 @@ int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_
 /* Attributes d_hat_peak_err, phase_lag_err, u_lat_mean_err, dN_mean_err and space_factor
  * (F) of /lag in out, after shcap_lag_write(). */
 int shcap_lag_write_error(const struct shcap_lag_error *err, shcap_h5 *out);
+
+/* Several bodies: into out the groups of f as shcap_lag_write() copies them, /lag with
+ * attributes ca, omega and bodies, and for each body b a group /lag/body_B (B = b + 1)
+ * holding what /lag holds for one body (shcap_lag_write(), with err[b] when err is not
+ * NULL shcap_lag_write_error()), res[b] analysed from shcap_lag_body(in, b); for a pair
+ * (pair not NULL) /lag@pair_drift [3] and @pair_periods. */
+int shcap_lag_write_bodies(shcap_h5 *f, const struct shcap_lag_input *in,
+                           const struct shcap_lag_params *par,
+                           const struct shcap_lag_result *res,
+                           const struct shcap_lag_error *err,
+                           const struct shcap_lag_pair *pair, shcap_h5 *out);
 
 #endif

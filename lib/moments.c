@@ -647,11 +647,125 @@ int shcap_moments_available(const struct shcap_moments_source *src,
 	       (q->needs == SHCAP_MOMENTS_NEEDS_F && load_available(src));
 }
 
+/* The bodies of a mesh: files older than several bodies, and meshes read before the
+ * reader knew them, hold one. */
+static int mesh_nbody(const shcap_mesh *m)
+{
+	return m->nbody > 0 ? m->nbody : 1;
+}
+
+/* Dataset path holds nt states of nbody bodies: [nt][3][ncoef] for one (the check and
+ * message of lib/state), [nt][3 nbody][ncoef] for several. */
+static int rows_check(shcap_h5 *f, const char *path, size_t nt, int nbody, size_t ncoef)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	int rank, st;
+
+	if (nbody == 1)
+		return shcap_state_check(f, path, nt, ncoef);
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 3 || dims[0] != nt || dims[1] != 3 * (size_t)nbody || dims[2] != ncoef)
+		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
+		                   "%zux%dx%zu (%d bodies)", path, nt, 3 * nbody, ncoef, nbody);
+	return 0;
+}
+
+/* /state/gap [nt] and /state/gap_pair [nt][2] of a run of several bodies, when there. */
+static int gap_scan(shcap_h5 *f, struct shcap_moments_source *src)
+{
+	int st = 0;
+
+	if (src->nbody < 2 || !shcap_h5_has(f, "/state/gap"))
+		return 0;
+	if (!(src->gap = malloc(3 * src->nt * sizeof *src->gap)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu gaps", src->nt);
+	src->gap_pair = src->gap + src->nt;
+	/* row by row: a series a run streams, /state/t (which counts the states) last */
+	for (size_t i = 0; i < src->nt && !st; i++)
+		if (!(st = shcap_h5_series_read_row(f, "/state/gap", i, &src->gap[i], 1)))
+			st = shcap_h5_series_read_row(f, "/state/gap_pair", i, &src->gap_pair[2 * i], 2);
+	if (st)
+		return st;
+	for (size_t i = 0; i < 2 * src->nt; i++)
+		if (!(src->gap_pair[i] >= 1 && src->gap_pair[i] <= src->nbody))
+			return shcap_error(SHCAP_EFORMAT, "/state/gap_pair: body %g of state %zu is "
+			                   "not one of 1 to %d", src->gap_pair[i], i / 2, src->nbody);
+	return 0;
+}
+
+/* ---- several bodies: the suspension's totals ---- */
+
+const struct shcap_moments_quantity shcap_moments_total_quantities[] = {
+#define Q(name, field, units, ncomp, needs, def) \
+	{ name, units, def, offsetof(struct shcap_moments_total, field), ncomp, \
+	  SHCAP_MOMENTS_NEEDS_##needs }
+	Q("stresslet_total", stresslet, "Gs*a^2", 9, F,
+	  "the suspension's stresslet, the sum of its bodies' stresslets"),
+	Q("volume_total", volume, "a^3", 1, X, "the bodies' volume, the sum of their V"),
+	Q("dN_total", dN, "1", 1, F,
+	  "the suspension's normal stress difference sum(V dN)/sum(V) = (S_xx - 2 S_yy + "
+	  "S_zz)/(Ca sum(V)) of stresslet_total"),
+	Q("relative", relative, "a", 3, X,
+	  "a pair's relative position, the centre of mass of body 2 minus body 1's"),
+	Q("gap", gap, "a", 1, X,
+	  "the smallest surface-to-surface distance over all pairs, /state/gap of the run"),
+	Q("gap_pair", gap_pair, "1", 2, X,
+	  "the pair of bodies (numbered from 1) of gap, /state/gap_pair of the run"),
+#undef Q
+};
+const size_t shcap_moments_total_nquantities =
+	sizeof shcap_moments_total_quantities / sizeof shcap_moments_total_quantities[0];
+
+int shcap_moments_total_available(const struct shcap_moments_source *src,
+                                  const struct shcap_moments_quantity *q)
+{
+	if (src->nbody < 2)
+		return 0;
+	if (!strcmp(q->name, "relative"))
+		return src->nbody == 2;
+	if (!strcmp(q->name, "gap") || !strcmp(q->name, "gap_pair"))
+		return src->gap != NULL;
+	return shcap_moments_available(src, q);
+}
+
+int shcap_moments_total_has_error(const struct shcap_moments_quantity *q)
+{
+	return strcmp(q->name, "gap") && strcmp(q->name, "gap_pair");
+}
+
+void shcap_moments_total(const struct shcap_moments_source *src,
+                         const struct shcap_moments *res, size_t i,
+                         struct shcap_moments_total *out)
+{
+	const size_t nb = (size_t)src->nbody;
+	const struct shcap_moments *r = res + i * nb;
+	double vdN = 0;
+
+	memset(out, 0, sizeof *out);
+	out->t = r[0].t;
+	for (size_t b = 0; b < nb; b++) {
+		for (int a = 0; a < 3; a++)
+			for (int c = 0; c < 3; c++)
+				out->stresslet[a][c] += r[b].stresslet[a][c];
+		out->volume += r[b].volume;
+		vdN += r[b].volume * r[b].dN;
+	}
+	out->dN = vdN / out->volume;
+	for (int a = 0; a < 3; a++)
+		out->relative[a] = nb == 2 ? r[1].centroid[a] - r[0].centroid[a] : NAN;
+	out->gap = src->gap ? src->gap[i] : NAN;
+	out->gap_pair[0] = src->gap ? src->gap_pair[2 * i] : NAN;
+	out->gap_pair[1] = src->gap ? src->gap_pair[2 * i + 1] : NAN;
+}
+
 /* The states of src->group (their number and shape) and the velocities of src->u_path. */
 static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
 {
 	char x[SHCAP_STATE_PATHMAX];
 	int st;
+
+	src->nbody = mesh_nbody(src->mesh);
 
 	src->has_state = shcap_h5_has(f, src->group);
 	src->nt = 1;
@@ -662,10 +776,11 @@ static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	if (src->nt == 0)
 		return shcap_error(SHCAP_EFORMAT, "%s holds no states", src->group);
 	snprintf(x, sizeof x, "%s/x", src->group);
-	if ((st = shcap_state_check(f, x, src->nt, src->mesh->ncoef)))
+	if ((st = rows_check(f, x, src->nt, src->nbody, src->mesh->ncoef)))
 		return st;
 	src->has_u = shcap_h5_has(f, src->u_path);
-	if (src->has_u && (st = shcap_state_check(f, src->u_path, src->nt, src->mesh->ncoef)))
+	if (src->has_u &&
+	    (st = rows_check(f, src->u_path, src->nt, src->nbody, src->mesh->ncoef)))
 		return st;
 	return 0;
 }
@@ -678,7 +793,9 @@ static int source_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	src->has_scene = shcap_h5_has(f, "/scene");
 	if (src->has_scene && (st = shcap_params_read(f, &src->par)))
 		return st;
-	return states_scan(f, src);
+	if ((st = states_scan(f, src)))
+		return st;
+	return src->has_state ? gap_scan(f, src) : 0;
 }
 
 int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src)
@@ -700,15 +817,19 @@ void shcap_moments_source_free(struct shcap_moments_source *src)
 	if (!src)
 		return;
 	shcap_mesh_free(src->mesh);
+	free(src->gap);
 	src->mesh = NULL;
+	src->gap = src->gap_pair = NULL;
 }
 
-/* Per-thread handles; the load needs the membrane law, hence /scene. */
+/* Per-thread handles; the load needs the membrane law, hence /scene. The reference of
+ * the membrane and of d_rest is one body's: body, set by worker_body(). */
 struct worker {
 	shcap_membrane *membrane;
 	shcap_bending *bend;      /* the scene's Helfrich load, NULL without bending */
 	shcap_moments_workspace *moments;
 	double *f;
+	int body;
 };
 
 static void workers_free(struct worker *w, int nw)
@@ -722,6 +843,34 @@ static void workers_free(struct worker *w, int nw)
 	free(w);
 }
 
+/* Worker w measures body b from now on: the membrane and d_rest of b's reference
+ * (body after body in the mesh's ref). Nothing to do when it measures b already. */
+static int worker_body(struct worker *w, const struct shcap_moments_source *src, int b)
+{
+	const shcap_mesh *m = src->mesh;
+	const struct shcap_scene *sc = &src->par.scene;
+	const double *ref = m->ref + (size_t)b * 3 * m->ncoef;
+	int st;
+
+	if (w->body == b)
+		return 0;
+	w->body = -1;
+	if ((st = shcap_moments_set_reference(w->moments, ref)))
+		return st;
+	if (src->has_scene) {
+		shcap_membrane_free(w->membrane);
+		/* NULL for a law the membrane refuses (a Skalak C <= -1/2 read from /scene) */
+		if (!(w->membrane = shcap_membrane_alloc(m->p, m->q, ref, sc->law, sc->skalak_c))) {
+			char why[256]; /* shcap_error() overwrites shcap_errmsg() */
+			snprintf(why, sizeof why, "%s", shcap_errmsg());
+			return shcap_error(SHCAP_EINVAL, "/scene: cannot set up the membrane law: %s",
+			                   why);
+		}
+	}
+	w->body = b;
+	return 0;
+}
+
 static int workers_alloc(const struct shcap_moments_source *src, int nw, struct worker **out)
 {
 	const shcap_mesh *m = src->mesh;
@@ -732,22 +881,14 @@ static int workers_alloc(const struct shcap_moments_source *src, int nw, struct 
 	if (!w)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %d threads", nw);
 	for (int i = 0; i < nw && !st; i++) {
+		w[i].body = -1;
 		if (!(w[i].moments = shcap_moments_alloc(m->p, m->q))) {
 			st = SHCAP_ENOMEM;
 			break;
 		}
-		if ((st = shcap_moments_set_reference(w[i].moments, m->ref)))
-			break;
-		if (!src->has_scene)
+		if ((st = worker_body(&w[i], src, 0)) || !src->has_scene)
 			continue;
-		/* NULL for a law the membrane refuses (a Skalak C <= -1/2 read from /scene) */
-		w[i].membrane = shcap_membrane_alloc(m->p, m->q, m->ref, sc->law, sc->skalak_c);
-		if (!w[i].membrane) {
-			char why[256]; /* shcap_error() overwrites shcap_errmsg() */
-			snprintf(why, sizeof why, "%s", shcap_errmsg());
-			st = shcap_error(SHCAP_EINVAL, "/scene: cannot set up the membrane law: %s", why);
-		} else if (!(w[i].f = malloc(3 * shcap_membrane_npoints(w[i].membrane) *
-		                           sizeof(double))))
+		if (!(w[i].f = malloc(3 * shcap_membrane_npoints(w[i].membrane) * sizeof(double))))
 			st = shcap_error(SHCAP_ENOMEM, "no memory for the membrane load");
 		else if (sc->kb > 0 && !(w[i].bend = shcap_bending_alloc(m->p, m->q, sc->kb, sc->c0)))
 			st = SHCAP_ENOMEM;
@@ -766,7 +907,8 @@ static int workers_alloc(const struct shcap_moments_source *src, int nw, struct 
 static int read_chunk(shcap_h5 *f, const struct shcap_moments_source *src, size_t i0,
                       size_t n, double *t, double *x, double *u)
 {
-	const size_t ncoef = src->mesh->ncoef, nc = 3 * ncoef;
+	/* a state of several bodies is read as one of nbody ncoef coefficients a row */
+	const size_t ncoef = src->nbody * src->mesh->ncoef, nc = 3 * ncoef;
 	int st;
 
 	if (!src->has_state) {
@@ -795,15 +937,15 @@ static void blank_unavailable(const struct shcap_moments_source *src,
 	}
 }
 
-/* One state with the thread's handles. */
-static int measure_one(struct worker *me, const struct shcap_moments_source *src, double t,
-                       const double *x, const double *u, struct shcap_moments *res)
+/* Body b of one state with the thread's handles; x and u that body's coefficients. */
+static int measure_one(struct worker *me, const struct shcap_moments_source *src, int b,
+                       double t, const double *x, const double *u, struct shcap_moments *res)
 {
 	const struct shcap_scene *sc = &src->par.scene;
 	double gamma = src->has_scene ? shcap_scene_shear(sc, t) : 1.0;
-	int st = 0;
+	int st = worker_body(me, src, b);
 
-	if (src->has_scene)
+	if (!st && src->has_scene)
 		st = shcap_membrane_load(me->membrane, x, me->f, NULL);
 	/* the load's dipole is the whole load's: the bending load too */
 	if (!st && me->bend)
@@ -818,18 +960,20 @@ static int measure_one(struct worker *me, const struct shcap_moments_source *src
 	return st;
 }
 
-/* Measure the n states of a chunk in parallel; the first failure (its message copied
- * from the failing thread, shcap_errmsg() being per thread) stops the others. */
+/* Measure the n states of a chunk in parallel, body after body (so that a thread
+ * changes its body's reference seldom); the first failure (its message copied from the
+ * failing thread, shcap_errmsg() being per thread) stops the others. */
 static int measure_chunk(struct worker *w, const struct shcap_moments_source *src,
                          size_t i0, size_t n, const double *t, const double *x,
                          const double *u, struct shcap_moments *res)
 {
-	const size_t nc = 3 * src->mesh->ncoef;
+	const size_t nb = (size_t)src->nbody, nc = 3 * src->mesh->ncoef;
 	char msg[512] = "";
 	int failed = 0;
 
 #pragma omp parallel for schedule(dynamic)
-	for (size_t k = 0; k < n; k++) {
+	for (size_t kb = 0; kb < n * nb; kb++) {
+		size_t k = kb % n, b = kb / n;
 		int tid = 0, st, stop;
 #ifdef _OPENMP
 		tid = omp_get_thread_num();
@@ -838,15 +982,19 @@ static int measure_chunk(struct worker *w, const struct shcap_moments_source *sr
 		stop = failed;
 		if (stop)
 			continue;
-		st = measure_one(&w[tid], src, t[k], x + k * nc, u + k * nc, &res[i0 + k]);
+		st = measure_one(&w[tid], src, (int)b, t[k], x + (k * nb + b) * nc,
+		                 u + (k * nb + b) * nc, &res[(i0 + k) * nb + b]);
 		if (st)
 #pragma omp critical(shcap_moments_error)
 			if (!failed) {
+				char body[32] = "";
 #pragma omp atomic write
 				failed = st;
-				snprintf(msg, sizeof msg, "%s%sstate %zu (t = %g): %s",
+				if (nb > 1)
+					snprintf(body, sizeof body, ", body %zu", b + 1);
+				snprintf(msg, sizeof msg, "%s%sstate %zu (t = %g%s): %s",
 				         strcmp(src->group, "/state") ? src->group : "",
-				         strcmp(src->group, "/state") ? " " : "", i0 + k, t[k],
+				         strcmp(src->group, "/state") ? " " : "", i0 + k, t[k], body,
 				         shcap_errmsg());
 			}
 	}
@@ -856,21 +1004,23 @@ static int measure_chunk(struct worker *w, const struct shcap_moments_source *sr
 int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
                           struct shcap_moments *res)
 {
-	const size_t nc = 3 * src->mesh->ncoef;
+	const size_t nc = 3 * src->nbody * src->mesh->ncoef;
+	/* about CHUNK bodies' states at a time: fewer states of many bodies */
+	const size_t chunk = src->nbody < CHUNK ? CHUNK / src->nbody : 1;
 	int nw = 1, st;
 	struct worker *w = NULL;
-	double *t = malloc(CHUNK * sizeof *t), *x = malloc(2 * CHUNK * nc * sizeof *x);
-	double *u = x ? x + CHUNK * nc : NULL;
+	double *t = malloc(chunk * sizeof *t), *x = malloc(2 * chunk * nc * sizeof *x);
+	double *u = x ? x + chunk * nc : NULL;
 
 #ifdef _OPENMP
 	nw = omp_get_max_threads();  /* the team of the parallel loop below */
 #endif
 	if (!t || !x)
-		st = shcap_error(SHCAP_ENOMEM, "no memory for %d states", CHUNK);
+		st = shcap_error(SHCAP_ENOMEM, "no memory for %zu states", chunk);
 	else
 		st = workers_alloc(src, nw, &w);
-	for (size_t i0 = 0; i0 < src->nt && !st; i0 += CHUNK) {
-		size_t n = src->nt - i0 < CHUNK ? src->nt - i0 : CHUNK;
+	for (size_t i0 = 0; i0 < src->nt && !st; i0 += chunk) {
+		size_t n = src->nt - i0 < chunk ? src->nt - i0 : chunk;
 		if (!(st = read_chunk(f, src, i0, n, t, x, u)))
 			st = measure_chunk(w, src, i0, n, t, x, u, res);
 	}
@@ -907,46 +1057,85 @@ static const char *definition_of(const struct shcap_moments_source *src,
 	return q->definition;
 }
 
-/* Dataset G/NAME[SUFFIX] of quantity q from the nt values in buf ([nt][ncomp]), with its
- * units in src's scene and the definition def. */
+/* t and gamma are the state's, the same for all its bodies: [nt] however many. */
+static int per_state(const struct shcap_moments_quantity *q)
+{
+	return !strcmp(q->name, "t") || !strcmp(q->name, "gamma");
+}
+
+/* Dataset G/NAME[SUFFIX] of quantity q from the values in buf, [nt][nb][ncomp] for nb
+ * bodies (nb > 1) or [nt][ncomp], with its units in src's scene and the definition def. */
 static int write_quantity(const struct shcap_moments_source *src,
-                          const struct shcap_moments_quantity *q, const char *g,
+                          const struct shcap_moments_quantity *q, size_t nb, const char *g,
                           const char *suffix, const double *buf, const char *def,
                           shcap_h5 *out)
 {
-	size_t dims[3] = { src->nt, 3, 3 };
+	size_t dims[4], k = 0;
 	char path[128];
 	int st;
 
+	dims[k++] = src->nt;
+	if (nb > 1)
+		dims[k++] = nb;
+	if (q->ncomp == 2 || q->ncomp == 3)
+		dims[k++] = (size_t)q->ncomp;
+	else if (q->ncomp == 9)
+		dims[k++] = 3, dims[k++] = 3;
 	snprintf(path, sizeof path, "%s/%s%s", g, q->name, suffix);
-	st = shcap_h5_write_doubles(out, path, q->ncomp == 1 ? 1 : q->ncomp == 3 ? 2 : 3,
-	                            dims, buf, units_of(src, q));
+	st = shcap_h5_write_doubles(out, path, (int)k, dims, buf, units_of(src, q));
 	return st ? st : shcap_h5_set_string(out, path, "definition", def);
 }
 
-/* Quantity q of the nt results res into buf ([nt][ncomp]). */
-static void gather(const struct shcap_moments_quantity *q, const struct shcap_moments *res,
-                   size_t nt, double *buf)
+/* Quantity q of the n records of size bytes at base, every stride-th, into buf
+ * ([n][ncomp]). */
+static void gather(const struct shcap_moments_quantity *q, const void *base, size_t size,
+                   size_t n, size_t stride, double *buf)
 {
-	for (size_t i = 0; i < nt; i++)
-		memcpy(buf + i * q->ncomp, (const char *)&res[i] + q->offset,
+	for (size_t j = 0; j < n; j++)
+		memcpy(buf + j * q->ncomp, (const char *)base + j * stride * size + q->offset,
 		       q->ncomp * sizeof(double));
 }
 
-/* G/NAME for each quantity available in src, gathered from res into buf (9 nt). */
+/* G/NAME for each quantity available in src, gathered from res (nt nbody) into buf
+ * (9 nt nbody). */
 static int write_quantities(const struct shcap_moments_source *src,
                             const struct shcap_moments *res, const char *g, double *buf,
                             shcap_h5 *out)
 {
+	const size_t nb = (size_t)src->nbody;
 	int st = 0;
 
 	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
 		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
+		size_t qb = per_state(q) ? 1 : nb;
 		if (!shcap_moments_available(src, q))
 			continue;
-		gather(q, res, src->nt, buf);
-		st = write_quantity(src, q, g, "", buf, definition_of(src, q), out);
+		gather(q, res, sizeof *res, src->nt * qb, nb / qb, buf);
+		st = write_quantity(src, q, qb, g, "", buf, definition_of(src, q), out);
 	}
+	return st;
+}
+
+/* G/NAME of the suspension's totals available in src (several bodies), buf 9 nt. */
+static int write_totals(const struct shcap_moments_source *src,
+                        const struct shcap_moments *res, const char *g, double *buf,
+                        shcap_h5 *out)
+{
+	struct shcap_moments_total *tot = malloc(src->nt * sizeof *tot);
+	int st = 0;
+
+	if (!tot)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu states", src->nt);
+	for (size_t i = 0; i < src->nt; i++)
+		shcap_moments_total(src, res, i, &tot[i]);
+	for (size_t j = 0; j < shcap_moments_total_nquantities && !st; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_total_quantities[j];
+		if (!shcap_moments_total_available(src, q))
+			continue;
+		gather(q, tot, sizeof *tot, src->nt, 1, buf);
+		st = write_quantity(src, q, 1, g, "", buf, q->definition, out);
+	}
+	free(tot);
 	return st;
 }
 
@@ -954,7 +1143,7 @@ int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
                         const struct shcap_moments *res, int keep_state, shcap_h5 *out)
 {
 	const char *M = "/moments";
-	double *buf = malloc(9 * src->nt * sizeof *buf);
+	double *buf = malloc(9 * src->nt * src->nbody * sizeof *buf);
 	int st = 0;
 
 	if (!buf)
@@ -972,6 +1161,11 @@ int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
 		st = shcap_h5_mkgroup(out, M);
 	if (!st)
 		st = write_quantities(src, res, M, buf, out);
+	/* one body: the layout of every older file, no attribute more */
+	if (!st && src->nbody > 1)
+		st = write_totals(src, res, M, buf, out);
+	if (!st && src->nbody > 1)
+		st = shcap_h5_set_int(out, M, "bodies", src->nbody, NULL);
 	if (!st)
 		st = shcap_h5_set_int(out, M, "quadrature_degree", src->mesh->q, NULL);
 	if (!st)
@@ -1022,6 +1216,7 @@ static int companion_read(shcap_h5 *f, const struct shcap_moments_source *src,
 
 	*c = *src;
 	c->mesh = NULL;
+	c->gap = c->gap_pair = NULL; /* the run's: a companion has no gaps of its own */
 	c->group = g, c->u_path = u_path, c->borrowed_u = borrowed;
 	if ((st = shcap_mesh_resize(src->mesh, p, &c->mesh)) || (st = states_scan(f, c)))
 		return st;
@@ -1110,26 +1305,70 @@ void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
 	}
 }
 
-/* /moments/NAME_err of each quantity of /moments but t and gamma into out, buf 9 nt. */
+void shcap_moments_total_error(const struct shcap_moments_quantity *q, double factor,
+                               const struct shcap_moments_total *r,
+                               const struct shcap_moments_total *rs,
+                               const struct shcap_moments_total *rt, double *err)
+{
+	for (int c = 0; c < q->ncomp; c++) {
+		size_t at = q->offset + c * sizeof(double);
+		double v = *(const double *)((const char *)r + at);
+		double vs = *(const double *)((const char *)rs + at);
+		double vt = *(const double *)((const char *)rt + at);
+		err[c] = shcap_estimate_error(v, vs, vt, factor);
+	}
+}
+
+/* The definition of NAME_err. */
+static void error_definition(const struct shcap_moments_quantity *q, char *def, size_t n)
+{
+	/* the time companion has no velocity of its own (shcap_moments_source) */
+	snprintf(def, n, "estimated absolute error of %s: F |Q - Q_pc| + |Q(x+G) - Q|%s",
+	         q->name, q->needs == SHCAP_MOMENTS_NEEDS_U ?
+	         " (the time part 0: x+G has no velocity)" : "");
+}
+
+/* /moments/NAME_err of each quantity of /moments but t and gamma into out, buf
+ * 9 nt nbody; for several bodies the totals' too. */
 static int write_errors(const struct shcap_moments_source *src, const double *factor,
                         const struct shcap_moments *res, const struct shcap_moments *rs,
                         const struct shcap_moments *rt, double *buf, shcap_h5 *out)
 {
+	const size_t nb = (size_t)src->nbody;
+	struct shcap_moments_total *tot = NULL;
+	char def[160];
 	int st = 0;
 
 	for (size_t j = 0; j < shcap_moments_nquantities && !st; j++) {
 		const struct shcap_moments_quantity *q = &shcap_moments_quantities[j];
-		char def[160];
 		if (!shcap_moments_available(src, q) || !shcap_moments_has_error(q))
 			continue;
-		for (size_t i = 0; i < src->nt; i++)
-			shcap_moments_error(q, factor[i], &res[i], &rs[i], &rt[i], buf + i * q->ncomp);
-		/* the time companion has no velocity of its own (shcap_moments_source) */
-		snprintf(def, sizeof def, "estimated absolute error of %s: F |Q - Q_pc| + "
-		         "|Q(x+G) - Q|%s", q->name, q->needs == SHCAP_MOMENTS_NEEDS_U ?
-		         " (the time part 0: x+G has no velocity)" : "");
-		st = write_quantity(src, q, "/moments", "_err", buf, def, out);
+		for (size_t i = 0; i < src->nt * nb; i++)
+			shcap_moments_error(q, factor[i / nb], &res[i], &rs[i], &rt[i],
+			                    buf + i * q->ncomp);
+		error_definition(q, def, sizeof def);
+		st = write_quantity(src, q, nb, "/moments", "_err", buf, def, out);
 	}
+	if (st || nb == 1)
+		return st;
+	if (!(tot = malloc(3 * src->nt * sizeof *tot)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu states", src->nt);
+	for (size_t i = 0; i < src->nt; i++) {
+		shcap_moments_total(src, res, i, &tot[3 * i]);
+		shcap_moments_total(src, rs, i, &tot[3 * i + 1]);
+		shcap_moments_total(src, rt, i, &tot[3 * i + 2]);
+	}
+	for (size_t j = 0; j < shcap_moments_total_nquantities && !st; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_total_quantities[j];
+		if (!shcap_moments_total_available(src, q) || !shcap_moments_total_has_error(q))
+			continue;
+		for (size_t i = 0; i < src->nt; i++)
+			shcap_moments_total_error(q, factor[i], &tot[3 * i], &tot[3 * i + 1],
+			                          &tot[3 * i + 2], buf + i * q->ncomp);
+		error_definition(q, def, sizeof def);
+		st = write_quantity(src, q, 1, "/moments", "_err", buf, def, out);
+	}
+	free(tot);
 	return st;
 }
 
@@ -1140,7 +1379,7 @@ int shcap_moments_estimate_write(const struct shcap_moments_source *src,
                                  const struct shcap_moments *res_time, shcap_h5 *out)
 {
 	const char *E = "/moments/estimate";
-	double *buf = malloc(9 * src->nt * sizeof *buf);
+	double *buf = malloc(9 * src->nt * src->nbody * sizeof *buf);
 	int st;
 
 	if (!buf)

@@ -154,10 +154,18 @@ struct shcap_moments_source {
 	int borrowed_u;
 	struct shcap_run_params par; /* /scene, when has_scene */
 	size_t nt;                   /* states to measure, >= 1 */
+	/* Several bodies (shcap(5)): nbody >= 1, the mesh's; the states' rows 3b..3b+2 are
+	 * body b's. With nbody > 1 and /state/gap in the run, gap[nt] and gap_pair[2 nt]
+	 * (bodies numbered from 1, as stored) hold the smallest surface gap of each state
+	 * and its pair (NULL otherwise; owned, the run's source only). */
+	int nbody;
+	double *gap, *gap_pair;
 };
 
 /* Read /mesh and /scene of f and check that /state/x and /state/u (when present) are
- * [nt][3][ncoef]. Returns 0, or a status with src holding nothing to free. */
+ * [nt][3][ncoef] ([nt][3 nbody][ncoef] for several bodies), and /state/gap [nt] and
+ * /state/gap_pair [nt][2] when present. Returns 0, or a status with src holding nothing
+ * to free. */
 int shcap_moments_source_read(shcap_h5 *f, struct shcap_moments_source *src);
 /* Free what _source_read allocated (NULL-safe, idempotent). */
 void shcap_moments_source_free(struct shcap_moments_source *src);
@@ -165,7 +173,8 @@ void shcap_moments_source_free(struct shcap_moments_source *src);
 int shcap_moments_available(const struct shcap_moments_source *src,
                             const struct shcap_moments_quantity *q);
 
-/* Moments of every state of src, read from f, into res (src->nt entries), the load from
+/* Moments of every state of src, read from f, into res (src->nt src->nbody entries,
+ * state after state, body after body within a state: res[i nbody + b]), the load from
  * the membrane law of /scene: the states are read a chunk at a time and measured on
  * OpenMP threads, one workspace each, with the same result for any thread count.
  * Returns 0; SHCAP_EINVAL when the membrane law cannot be set up (a Skalak C out of
@@ -175,12 +184,53 @@ int shcap_moments_measure(shcap_h5 *f, const struct shcap_moments_source *src,
 
 /* Write into out the groups /mesh, /scene and /run of f as read, /state too when
  * keep_state, and /moments: one dataset per available quantity ([nt], [nt][3] or
- * [nt][3][3]) and the attributes quadrature_degree, source ("state" or "mesh"), with a
+ * [nt][3][3]; for several bodies t and gamma [nt], the others [nt][nbody], [nt][nbody][3]
+ * or [nt][nbody][3][3], the totals below and /moments@bodies) and the attributes quadrature_degree, source ("state" or "mesh"), with a
  * scene ca, omega and lambda, and with a stresslet stresslet_terms ("load-dipole", or
  * "load-dipole double-layer" for lambda != 1). The caller stamps the history and
  * commits out. */
 int shcap_moments_write(shcap_h5 *f, const struct shcap_moments_source *src,
                         const struct shcap_moments *res, int keep_state, shcap_h5 *out);
+
+/* ---- several bodies: the suspension's quantities of one state ---- */
+
+/* The suspension of nbody > 1 bodies at one state, from its bodies' moments: the total
+ * stresslet Σ S_b (the particle stress of the suspension is its sum over the box's
+ * volume), the total volume Σ V_b, the normal stress difference of the suspension
+ * Σ V_b ΔN_b / Σ V_b (= (Σ S_xx − 2 Σ S_yy + Σ S_zz)/(Ca Σ V_b)); for a pair the
+ * relative position of the centres of mass x_c of body 2 − x_c of body 1; the smallest
+ * surface gap and its pair as the run stored them (/state/gap, NaN without). */
+struct shcap_moments_total {
+	double t;
+	double stresslet[3][3];   /* Gs a^2, NaN without the stresslet */
+	double volume;            /* a^3 */
+	double dN;                /* as ΔN; NaN without the stresslet */
+	double relative[3];       /* a; NaN unless nbody = 2 */
+	double gap;               /* a; NaN without /state/gap */
+	double gap_pair[2];       /* the two bodies, numbered 1..nbody; NaN without */
+};
+
+/* The datasets of the totals (/moments/NAME: [nt], [nt][3], [nt][3][3], gap_pair
+ * [nt][2]), in the order of their columns of --tsv; ncomp 2 for gap_pair. */
+extern const struct shcap_moments_quantity shcap_moments_total_quantities[];
+extern const size_t shcap_moments_total_nquantities;
+/* 1 when total quantity q can be computed from src (several bodies; relative for a
+ * pair; gap and gap_pair with /state/gap; the stresslet and dN as shcap_moments_available
+ * says of the bodies' stresslet), else 0. */
+int shcap_moments_total_available(const struct shcap_moments_source *src,
+                                  const struct shcap_moments_quantity *q);
+/* The totals of state i of src from res (nt nbody entries, as _measure fills them). */
+void shcap_moments_total(const struct shcap_moments_source *src,
+                         const struct shcap_moments *res, size_t i,
+                         struct shcap_moments_total *out);
+/* Whether total quantity q has an estimated error (all but gap and gap_pair, which
+ * the run stores), and its error from the totals of the run and of its companions (as
+ * shcap_moments_error). */
+int shcap_moments_total_has_error(const struct shcap_moments_quantity *q);
+void shcap_moments_total_error(const struct shcap_moments_quantity *q, double factor,
+                               const struct shcap_moments_total *r,
+                               const struct shcap_moments_total *rs,
+                               const struct shcap_moments_total *rt, double *err);
 
 /* ---- the error estimate of a run: /estimate in (shcap-step --estimate, estimate.h),
  * /moments/estimate and /moments/NAME_err out (shcap(5)) ---- */
