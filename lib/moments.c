@@ -671,6 +671,33 @@ static int rows_check(shcap_h5 *f, const char *path, size_t nt, int nbody, size_
 	return 0;
 }
 
+/* The first n rows of the integer dataset path [>= n][2] into v (2 n): lib/h5io reads
+ * floating-point data only. */
+static int read_pairs(shcap_h5 *f, const char *path, size_t n, double *v)
+{
+	hid_t ds = H5Dopen2(shcap_h5_id(f), path, H5P_DEFAULT), sp = -1, mem = -1, ty = -1;
+	hsize_t hd[2], start[2] = { 0, 0 }, count[2] = { n, 2 };
+	int st = 0;
+
+	if (ds < 0 || (sp = H5Dget_space(ds)) < 0 || (ty = H5Dget_type(ds)) < 0 ||
+	    H5Sget_simple_extent_ndims(sp) != 2 || H5Sget_simple_extent_dims(sp, hd, NULL) < 0 ||
+	    H5Tget_class(ty) != H5T_INTEGER || hd[0] < n || hd[1] != 2)
+		st = shcap_error(SHCAP_EFORMAT, "%s: need integers [%zu][2]", path, n);
+	else if (H5Sselect_hyperslab(sp, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
+	         (mem = H5Screate_simple(2, count, NULL)) < 0 ||
+	         H5Dread(ds, H5T_NATIVE_DOUBLE, mem, sp, H5P_DEFAULT, v) < 0)
+		st = shcap_error(SHCAP_EFORMAT, "cannot read %s", path);
+	if (mem >= 0)
+		H5Sclose(mem);
+	if (ty >= 0)
+		H5Tclose(ty);
+	if (sp >= 0)
+		H5Sclose(sp);
+	if (ds >= 0)
+		H5Dclose(ds);
+	return st;
+}
+
 /* /state/gap [nt] and /state/gap_pair [nt][2] of a run of several bodies, when there. */
 static int gap_scan(shcap_h5 *f, struct shcap_moments_source *src)
 {
@@ -683,9 +710,8 @@ static int gap_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	src->gap_pair = src->gap + src->nt;
 	/* row by row: a series a run streams, /state/t (which counts the states) last */
 	for (size_t i = 0; i < src->nt && !st; i++)
-		if (!(st = shcap_h5_series_read_row(f, "/state/gap", i, &src->gap[i], 1)))
-			st = shcap_h5_series_read_row(f, "/state/gap_pair", i, &src->gap_pair[2 * i], 2);
-	if (st)
+		st = shcap_h5_series_read_row(f, "/state/gap", i, &src->gap[i], 1);
+	if (st || (st = read_pairs(f, "/state/gap_pair", src->nt, src->gap_pair)))
 		return st;
 	for (size_t i = 0; i < 2 * src->nt; i++)
 		if (!(src->gap_pair[i] >= 1 && src->gap_pair[i] <= src->nbody))

@@ -19,6 +19,13 @@
  *   craft encode FILE ENC     every attribute of FILE rewritten in place in encoding ENC
  *                             (nullpad, spacepad, utf8, vlen, array, int-float, bool,
  *                             narrow: below), as h5py and other writers store them
+ *   craft pair IN OUT DX,DY,DZ [swap] [GAP]   the run (or mesh) IN of one body as a run
+ *                             of two (shcap(5)): body 2 is body 1 translated by
+ *                             (DX, DY, DZ), its positions and reference shifted in the
+ *                             degree-0 coefficients, its velocities equal, in /state and
+ *                             the estimate's companions; /mesh of two bodies through
+ *                             shcap_mesh_write. swap: the translated body first. GAP:
+ *                             /state/gap = GAP and /state/gap_pair = (1, 2) at every state
  * Exit 0, or 1 with a message. */
 #include <math.h>
 #include <stdio.h>
@@ -60,6 +67,158 @@ static int wall(const char *in, const char *out, double h, int surface_only)
 	if ((st = shcap_h5_create(out, &g)) || (st = shcap_mesh_write(m, g)) ||
 	    (st = shcap_h5_commit(g)))
 		return fail(out, st);
+	shcap_mesh_free(m);
+	return 0;
+}
+
+/* ---- craft pair: a run of two bodies, one the other translated ---- */
+
+/* The 3 ncoef coefficients at c translated by d: Y_00 = 1/sqrt(4 pi). */
+static void translate(double *c, size_t ncoef, const double d[3])
+{
+	for (int k = 0; k < 3; k++)
+		c[k * ncoef] += d[k] * sqrt(4 * M_PI);
+}
+
+/* Rows [n][3][nc] of one body into [n][6][nc]: the body and its translate by d (d NULL:
+ * the same rows twice, velocities), the translate first when swap. */
+static void pair_rows(const double *one, size_t n, size_t nc, const double *d, int swap,
+                      double *two)
+{
+	for (size_t i = 0; i < n; i++) {
+		double *a = two + 6 * nc * i, *b = a + 3 * nc;
+		memcpy(a, one + 3 * nc * i, 3 * nc * sizeof *a);
+		memcpy(b, one + 3 * nc * i, 3 * nc * sizeof *b);
+		if (d)
+			translate(swap ? a : b, nc, d);
+	}
+}
+
+/* Dataset path of g (a series [n][3][nc]) replaced by its pair, units kept. */
+static int pair_dataset(shcap_h5 *f, shcap_h5 *g, const char *path, const double *d, int swap)
+{
+	size_t dims[SHCAP_H5_MAXRANK];
+	char *units = NULL;
+	double *one = NULL, *two = NULL;
+	int rank, st;
+
+	if ((st = shcap_h5_shape(f, path, &rank, dims)))
+		return st;
+	if (rank != 3 || dims[1] != 3)
+		return shcap_error(SHCAP_EFORMAT, "%s is not a series of one body", path);
+	if (!(one = malloc(3 * dims[0] * dims[2] * sizeof *one)) ||
+	    !(two = malloc(6 * dims[0] * dims[2] * sizeof *two)))
+		st = shcap_error(SHCAP_ENOMEM, "no memory for %s", path);
+	if (!st && !(st = shcap_h5_read_doubles(f, path, 3, dims, one)) &&
+	    !(st = shcap_h5_get_string(f, path, "units", &units))) {
+		pair_rows(one, dims[0], dims[2], d, swap, two);
+		dims[1] = 6;
+		st = shcap_h5_write_doubles(g, path, 3, dims, two, units);
+	}
+	free(units), free(one), free(two);
+	return st;
+}
+
+/* /state/gap [n] = gap and /state/gap_pair [n][2] = (1, 2), integers as a run of
+ * several bodies writes them. */
+static int pair_gap(shcap_h5 *g, size_t n, double gap)
+{
+	double *v = malloc(n * sizeof *v);
+	int *pairs = malloc(2 * n * sizeof *pairs), st = 0;
+	hsize_t hd[2] = { n, 2 };
+	hid_t sp = -1, ds = -1;
+
+	if (!v || !pairs)
+		st = shcap_error(SHCAP_ENOMEM, "no memory for the gaps");
+	for (size_t i = 0; !st && i < n; i++)
+		v[i] = gap, pairs[2 * i] = 1, pairs[2 * i + 1] = 2;
+	if (!st)
+		st = shcap_h5_write_doubles(g, "/state/gap", 1, &n, v, "a");
+	if (!st && ((sp = H5Screate_simple(2, hd, NULL)) < 0 ||
+	            (ds = H5Dcreate2(shcap_h5_id(g), "/state/gap_pair", H5T_STD_I32LE, sp,
+	                             H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+	            H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, pairs) < 0))
+		st = shcap_error(SHCAP_EIO, "cannot write /state/gap_pair");
+	if (ds >= 0)
+		H5Dclose(ds);
+	if (sp >= 0)
+		H5Sclose(sp);
+	free(v), free(pairs);
+	return st;
+}
+
+/* The mesh m of one body as a mesh of two: the second m translated by d (positions,
+ * reference, centre), the translate first when swap. */
+static int pair_mesh(shcap_mesh *m, const double *d, int swap)
+{
+	const size_t nc = 3 * m->ncoef;
+	struct shcap_mesh_body one = { 0 }, *body = malloc(2 * sizeof *body);
+	double *x0 = malloc(2 * nc * sizeof *x0), *ref = malloc(2 * nc * sizeof *ref);
+
+	if (!body || !x0 || !ref) {
+		free(body), free(x0), free(ref);
+		return shcap_error(SHCAP_ENOMEM, "no memory for two bodies");
+	}
+	if (m->nbody >= 1 && m->body)
+		one = m->body[0];
+	else { /* a reader of one body: its fields */
+		one.radius = m->radius;
+		one.centre[1] = m->height;
+		one.shape = m->shape;
+		memcpy(one.axes, m->axes, sizeof one.axes);
+		one.axis = m->axis;
+		one.reference = m->reference;
+		memcpy(one.ref_axes, m->ref_axes, sizeof one.ref_axes);
+	}
+	pair_rows(m->x0, 1, m->ncoef, d, swap, x0);
+	pair_rows(m->ref, 1, m->ncoef, d, swap, ref);
+	body[0] = body[1] = one;
+	for (int k = 0; k < 3; k++)
+		body[swap ? 0 : 1].centre[k] += d[k];
+	free(m->x0), free(m->ref), free(m->body);
+	m->x0 = x0, m->ref = ref, m->body = body, m->nbody = 2;
+	/* the one-body fields are body 1's */
+	m->height = body[0].centre[1];
+	return 0;
+}
+
+static int pair(const char *in, const char *out, const char *offset, int swap,
+                const char *gaptext)
+{
+	static const char *groups[] = { "/scene", "/run", "/state", "/estimate" };
+	static const char *series2[] = { "/state/x", "/state/u", "/estimate/space/x",
+	                                 "/estimate/space/u", "/estimate/time/x" };
+	double d[3], gap = 0;
+	char *end, *hist = NULL;
+	shcap_h5 *f, *g;
+	shcap_mesh *m;
+	size_t n;
+	int st = 0;
+
+	if (sscanf(offset, "%lf,%lf,%lf", &d[0], &d[1], &d[2]) != 3)
+		return fail(offset, 0);
+	if (gaptext && (gap = strtod(gaptext, &end), *end || !isfinite(gap)))
+		return fail(gaptext, 0);
+	if ((st = shcap_h5_open(in, &f)) || (st = shcap_mesh_read(f, &m)))
+		return fail(in, st);
+	if ((st = pair_mesh(m, d, swap)) || (st = shcap_h5_create(out, &g)) ||
+	    (st = shcap_mesh_write(m, g)))
+		return fail(out, st);
+	for (size_t i = 0; i < sizeof groups / sizeof groups[0] && !st; i++)
+		if (shcap_h5_has(f, groups[i]))
+			st = shcap_h5_copy(f, groups[i], g);
+	for (size_t i = 0; i < sizeof series2 / sizeof series2[0] && !st; i++)
+		if (shcap_h5_has(f, series2[i]))
+			st = pair_dataset(f, g, series2[i], strstr(series2[i], "/x") ? d : NULL, swap);
+	if (!st && gaptext && !(st = shcap_h5_series_length(f, "/state/t", &n)))
+		st = pair_gap(g, n, gap);
+	if (!st && shcap_h5_has_attr(f, "/", "history") &&
+	    !(st = shcap_h5_get_string(f, "/", "history", &hist)))
+		st = shcap_h5_set_string(g, "/", "history", hist);
+	free(hist);
+	if (st || (st = shcap_h5_commit(g)))
+		return fail(out, st);
+	shcap_h5_close(f);
 	shcap_mesh_free(m);
 	return 0;
 }
@@ -402,12 +561,19 @@ int main(int argc, char **argv)
 		return attr(argv[1], argv[2], argv[3], argv[4], argv[5], NULL);
 	if (argc == 4 && !strcmp(argv[1], "encode"))
 		return encode(argv[2], argv[3]);
+	if (argc >= 5 && argc <= 7 && !strcmp(argv[1], "pair")) {
+		int swap = argc > 5 && !strcmp(argv[5], "swap");
+		const char *gap = argc > 5 + swap ? argv[5 + swap] : NULL;
+		if (argc > 6 + swap)
+			return fail(argv[argc - 1], 0);
+		return pair(argv[2], argv[3], argv[4], swap, gap);
+	}
 	if (argc == 4 && !strcmp(argv[1], "series") &&
 	    (!strcmp(argv[3], "extra") || !strcmp(argv[3], "short")))
 		return series(argv[2], argv[3]);
 	fprintf(stderr, "usage: craft wall|wall-surface IN OUT H |\n"
 	                "       craft attr|attr-int|attr-string IN OUT OBJ NAME V |\n"
 	                "       craft attr-delete IN OUT OBJ NAME | craft series OUT extra|short |\n"
-	                "       craft encode FILE ENC\n");
+	                "       craft encode FILE ENC | craft pair IN OUT DX,DY,DZ [swap] [GAP]\n");
 	return 2;
 }
