@@ -312,6 +312,49 @@ done:
 	free(in), free(out);
 }
 
+/* A pair's drift (shcap_lag_pair): the relative position r(t) = v t + c t² e_x +
+ * A sin(Ω t) over the window after the later transient, (r(t_b) − r(t_a))/P =
+ * v T + c (t_b² − t_a²)/P e_x: exact at output times (40 a period: measured 4e-16, the
+ * round-off of values near 1, checked at 2e-15), to the interpolation error between them
+ * (37.3 a period: measured 3.5e-11, checked at 2e-10). Steady shear gives NaN, one body SHCAP_EINVAL. */
+static void check_pair_at(double spp, double tol)
+{
+	const double om = 1.5, T = 2 * M_PI / om, v[3] = { 0.01, -0.02, 0.003 }, c = 2e-3;
+	static double rel[3 * NMAX];
+	struct shcap_lag_series s[2];
+	struct shcap_lag_input in = { 0 };
+	struct shcap_lag_result r[2];
+	struct shcap_lag_pair pr;
+	size_t n = 0;
+	double ta = 2 * T, tb, want;
+	int K;
+
+	for (; n < NMAX && n * T / spp <= 5 * T + 1e-9; n++) {
+		double tt = n * T / spp;
+		t[n] = tt;
+		for (int k = 0; k < 3; k++)
+			rel[3 * n + k] = v[k] * tt + (k == 0 ? c * tt * tt : 0) + 0.3 * sin(om * tt + k);
+	}
+	s[0] = s[1] = (struct shcap_lag_series){ n, t, t, NULL, NULL };
+	in.nbody = 2, in.body = s, in.series = s[0], in.omega = om, in.relative = rel;
+	memset(r, 0, sizeof r);
+	r[0].period = r[1].period = T;
+	r[0].t_start = T, r[1].t_start = 2 * T; /* the later transient: body 2's */
+	ok(shcap_lag_pair(&in, r, &pr) == 0, "pair drift, %g outputs a period: computed", spp);
+	K = (int)floor((t[n - 1] - ta) / T + 1e-9);
+	tb = ta + K * T;
+	ok(pr.periods == K && pr.t_start == ta, "the window: %d whole periods after the later "
+	   "transient (t = %g)", pr.periods, pr.t_start);
+	for (int k = 0; k < 3; k++) {
+		want = v[k] * T + (k == 0 ? c * (tb * tb - ta * ta) / K : 0);
+		ok_abs(pr.drift[k], want, tol, "drift %c = (r(t_b) - r(t_a))/P", "xyz"[k]);
+	}
+	in.omega = 0;
+	ok(shcap_lag_pair(&in, r, &pr) == 0 && isnan(pr.drift[0]), "steady shear: no drift (NaN)");
+	in.nbody = 1;
+	ok(shcap_lag_pair(&in, r, &pr) == SHCAP_EINVAL, "one body: no pair (SHCAP_EINVAL)");
+}
+
 int main(int argc, char **argv)
 {
 	if (argc == 4 && !strcmp(argv[1], "--write-moments"))
@@ -326,5 +369,7 @@ int main(int argc, char **argv)
 	check_steady();
 	check_errors();
 	check_files();
+	check_pair_at(40, 2e-15);
+	check_pair_at(37.3, 2e-10);
 	return done_testing();
 }

@@ -821,6 +821,57 @@ done:
 	shcap_mesh_free(m);
 }
 
+/* The suspension's totals (shcap_moments_total) of three bodies with made-up moments:
+ * the stresslet and volume are sums, dN the volume-weighted mean (exact sums of a few
+ * doubles: 1e-15), the relative position only for a pair, the gap as stored; one body
+ * has no totals, a pair no gap without /state/gap. */
+static void check_totals(void)
+{
+	struct shcap_moments res[6] = { { 0 } };
+	struct shcap_moments_source src = { 0 };
+	struct shcap_moments_total tot;
+	double gap[2] = { 0.5, 0.25 }, pairs[4] = { 1, 2, 3, 1 }, S = 0, V = 0, VdN = 0;
+	const struct shcap_moments_quantity *rel = NULL, *g = NULL, *st = NULL;
+
+	for (size_t j = 0; j < shcap_moments_total_nquantities; j++) {
+		const struct shcap_moments_quantity *q = &shcap_moments_total_quantities[j];
+		if (!strcmp(q->name, "relative"))
+			rel = q;
+		else if (!strcmp(q->name, "gap"))
+			g = q;
+		else if (!strcmp(q->name, "stresslet_total"))
+			st = q;
+	}
+	for (int k = 0; k < 6; k++) {
+		res[k].t = k / 3;
+		res[k].volume = 1 + 0.5 * k;
+		res[k].dN = 0.1 * (k + 1);
+		res[k].stresslet[0][1] = 0.01 * (k + 2);
+		for (int c = 0; c < 3; c++)
+			res[k].centroid[c] = k + 0.25 * c;
+		if (k >= 3)
+			S += res[k].stresslet[0][1], V += res[k].volume, VdN += res[k].volume * res[k].dN;
+	}
+	src.nbody = 3, src.nt = 2, src.has_state = 1, src.gap = gap, src.gap_pair = pairs;
+	shcap_moments_total(&src, res, 1, &tot);
+	ok_rel(tot.stresslet[0][1], S, 1e-15, "three bodies: stresslet_total the sum of theirs");
+	ok_rel(tot.volume, V, 1e-15, "volume_total the sum of their volumes");
+	ok_rel(tot.dN, VdN / V, 1e-15, "dN_total the volume-weighted mean of their dN");
+	ok(tot.t == 1 && isnan(tot.relative[0]) && !shcap_moments_total_available(&src, rel),
+	   "three bodies: no relative position");
+	ok(tot.gap == 0.25 && tot.gap_pair[0] == 3 && tot.gap_pair[1] == 1 &&
+	   shcap_moments_total_available(&src, g), "the gap and its pair of the state, as stored");
+	src.nbody = 2, src.gap = src.gap_pair = NULL;
+	shcap_moments_total(&src, res, 1, &tot);
+	ok(tot.relative[0] == res[3].centroid[0] - res[2].centroid[0] &&
+	   tot.relative[2] == res[3].centroid[2] - res[2].centroid[2] &&
+	   shcap_moments_total_available(&src, rel), "a pair: relative = x_c(2) - x_c(1)");
+	ok(isnan(tot.gap) && !shcap_moments_total_available(&src, g), "no /state/gap: gap NaN");
+	src.nbody = 1;
+	ok(!shcap_moments_total_available(&src, st) && !shcap_moments_total_available(&src, rel),
+	   "one body: no totals");
+}
+
 int main(int argc, char **argv)
 {
 	if (argc == 4 && !strcmp(argv[1], "--write-run"))
@@ -839,5 +890,6 @@ int main(int argc, char **argv)
 	check_whole_run();
 	check_mesh_and_no_velocity();
 	check_lambda_run();
+	check_totals();
 	return done_testing();
 }
