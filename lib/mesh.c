@@ -267,13 +267,15 @@ void shcap_mesh_free(shcap_mesh *m)
 		return;
 	free(m->ref);
 	free(m->x0);
+	free(m->body);
 	free(m->cos_theta);
 	free(m->cos_theta_fine);
 	free(m);
 }
 
-/* Allocate a mesh of degree p and factor u (both already checked), sizes filled in. */
-static int mesh_alloc(int p, int u, shcap_mesh **out)
+/* Allocate a mesh of degree p, factor u and nbody bodies (all already checked), sizes
+ * filled in. */
+static int mesh_alloc(int p, int u, int nbody, shcap_mesh **out)
 {
 	shcap_mesh *m = calloc(1, sizeof *m);
 
@@ -288,18 +290,35 @@ static int mesh_alloc(int p, int u, shcap_mesh **out)
 	m->nlat_fine = m->q + 1;
 	m->nlon_fine = 2 * m->q + 2;
 	m->ncoef = shcap_sht_ncoef(p);
-	m->ref = malloc(3 * m->ncoef * sizeof *m->ref);
-	m->x0 = malloc(3 * m->ncoef * sizeof *m->x0);
+	m->nbody = nbody;
+	m->body = calloc(nbody, sizeof *m->body);
+	m->ref = malloc(3 * m->ncoef * nbody * sizeof *m->ref);
+	m->x0 = malloc(3 * m->ncoef * nbody * sizeof *m->x0);
 	m->cos_theta = malloc(2 * m->nlat * sizeof *m->cos_theta);
 	m->cos_theta_fine = malloc(2 * m->nlat_fine * sizeof *m->cos_theta_fine);
-	if (!m->ref || !m->x0 || !m->cos_theta || !m->cos_theta_fine) {
+	if (!m->body || !m->ref || !m->x0 || !m->cos_theta || !m->cos_theta_fine) {
 		shcap_mesh_free(m);
-		return shcap_error(SHCAP_ENOMEM, "no memory for a mesh of degree %d", p);
+		return shcap_error(SHCAP_ENOMEM, "no memory for a mesh of degree %d and %d "
+		                   "bodies", p, nbody);
 	}
 	m->weights = m->cos_theta + m->nlat;
 	m->weights_fine = m->cos_theta_fine + m->nlat_fine;
 	*out = m;
 	return 0;
+}
+
+/* The one-body fields of m are body 0's (mesh.h). */
+static void one_body_fields(shcap_mesh *m)
+{
+	const struct shcap_mesh_body *b = &m->body[0];
+
+	m->radius = b->radius;
+	m->height = b->centre[1];
+	m->shape = b->shape;
+	memcpy(m->axes, b->axes, sizeof m->axes);
+	m->axis = b->axis;
+	m->reference = b->reference;
+	memcpy(m->ref_axes, b->ref_axes, sizeof m->ref_axes);
 }
 
 /* Gauss-Legendre nodes (cos t_j) and weights of the grid of degree deg, exactly as
@@ -320,24 +339,24 @@ static int gauss(int deg, double *x, double *w)
 int shcap_mesh_resize(const shcap_mesh *m, int p, shcap_mesh **out)
 {
 	shcap_mesh *r;
+	size_t b, c, mb = 3 * m->ncoef, rb;
 	int st;
 
 	*out = NULL;
 	if (p < 1 || p > SHCAP_MESH_PMAX || m->u * p > SHCAP_SHT_PMAX)
 		return shcap_error(SHCAP_EINVAL, "cannot resize a mesh to degree %d", p);
-	if ((st = mesh_alloc(p, m->u, &r)))
+	if ((st = mesh_alloc(p, m->u, m->nbody, &r)))
 		return st;
-	r->radius = m->radius;
-	r->height = m->height;
-	r->shape = m->shape;
-	r->axis = m->axis;
-	r->reference = m->reference;
-	memcpy(r->axes, m->axes, sizeof r->axes);
-	memcpy(r->ref_axes, m->ref_axes, sizeof r->ref_axes);
-	for (int c = 0; c < 3; c++) {
-		shcap_sht_resize(m->p, m->ref + c * m->ncoef, p, r->ref + c * r->ncoef);
-		shcap_sht_resize(m->p, m->x0 + c * m->ncoef, p, r->x0 + c * r->ncoef);
-	}
+	memcpy(r->body, m->body, m->nbody * sizeof *r->body);
+	one_body_fields(r);
+	rb = 3 * r->ncoef;
+	for (b = 0; b < (size_t)m->nbody; b++)
+		for (c = 0; c < 3; c++) {
+			shcap_sht_resize(m->p, m->ref + b * mb + c * m->ncoef, p,
+			                 r->ref + b * rb + c * r->ncoef);
+			shcap_sht_resize(m->p, m->x0 + b * mb + c * m->ncoef, p,
+			                 r->x0 + b * rb + c * r->ncoef);
+		}
 	if ((st = gauss(p, r->cos_theta, r->weights)) ||
 	    (st = gauss(r->q, r->cos_theta_fine, r->weights_fine))) {
 		shcap_mesh_free(r);
@@ -368,9 +387,12 @@ static double rbc_profile(double ct, double st)
 	return 0.5 * ct * (SHCAP_MESH_RBC_C0 + s2 * (SHCAP_MESH_RBC_C1 + s2 * SHCAP_MESH_RBC_C2));
 }
 
-/* Coefficients (3 ncoef) of the shape s centred at (0, H, 0): analysis of its grid
- * values, exact because the shape has degree 1 (5 for the rbc) and p >= that. */
-static int analyse_shape(shcap_sht *sht, const struct local_shape *s, double height,
+/* Coefficients (3 ncoef) of the shape s about centre: analysis of its grid values,
+ * exact because the shape has degree 1 (5 for the rbc) and p >= that. A zero
+ * component of the centre is not added, so that a centre (0, H, 0) gives the
+ * coefficients of one body bit for bit as before the centre existed (x + 0 turns a
+ * -0 into +0). */
+static int analyse_shape(shcap_sht *sht, const struct local_shape *s, const double *centre,
                          double *grid, double *coef)
 {
 	const double *ct = shcap_sht_cos_theta(sht), *st = shcap_sht_sin_theta(sht);
@@ -389,20 +411,22 @@ static int analyse_shape(shcap_sht *sht, const struct local_shape *s, double hei
 			x3[i] = z;
 		}
 	}
-	for (size_t i = 0; i < np; i++)
-		grid[np + i] += height;
+	for (c = 0; c < 3; c++)
+		if (centre[c] != 0)
+			for (size_t i = 0; i < np; i++)
+				grid[c * np + i] += centre[c];
 	for (c = 0; c < 3; c++)
 		shcap_sht_analyse(sht, grid + c * np, coef + c * nc);
 	return 0;
 }
 
-/* The initial shape of m (its shape, axes, axis, radius set) in the local frame. */
-static struct local_shape initial_shape(const shcap_mesh *m)
+/* The initial shape of body b (its shape, axes, axis, radius set) in the local frame. */
+static struct local_shape initial_shape(const struct shcap_mesh_body *b)
 {
-	struct local_shape s = ellipsoid_on(m->axes, m->axis);
+	struct local_shape s = ellipsoid_on(b->axes, b->axis);
 
-	if (m->shape == SHCAP_MESH_RBC) {
-		double r0 = shcap_mesh_rbc_radius(m->radius);
+	if (b->shape == SHCAP_MESH_RBC) {
+		double r0 = shcap_mesh_rbc_radius(b->radius);
 		s.a[0] = s.a[1] = s.a[2] = r0;
 		s.rbc = 1;
 	}
@@ -426,66 +450,153 @@ static void extents(const struct shcap_mesh_spec *spec, double *axes)
 	}
 }
 
-/* Reference coefficients of m (x0 already built). */
-static int analyse_reference(shcap_sht *sht, shcap_mesh *m, double *grid)
+/* Reference coefficients ref of body b, whose initial coefficients are x0. */
+static int analyse_reference(shcap_sht *sht, const struct shcap_mesh_body *b,
+                             const double *x0, size_t ncoef, double *grid, double *ref)
 {
-	double r[3] = { m->radius, m->radius, m->radius };
-	double sph[3] = { m->ref_axes[0], m->ref_axes[0], m->ref_axes[1] };
+	double r[3] = { b->radius, b->radius, b->radius };
+	double sph[3] = { b->ref_axes[0], b->ref_axes[0], b->ref_axes[1] };
 	struct local_shape s;
 
-	switch (m->reference) {
+	switch (b->reference) {
 	case SHCAP_MESH_REF_INITIAL:
-		memcpy(m->ref, m->x0, 3 * m->ncoef * sizeof *m->ref);
+		memcpy(ref, x0, 3 * ncoef * sizeof *ref);
 		return 0;
 	case SHCAP_MESH_REF_SPHEROID:
-		/* local (A, A, C): semi-axis C on the pole, which is on m->axis */
+		/* local (A, A, C): semi-axis C on the pole, which is on the body's axis */
 		s = ellipsoid_on(sph, 2);
-		s.axis = m->axis;
-		return analyse_shape(sht, &s, m->height, grid, m->ref);
+		s.axis = b->axis;
+		return analyse_shape(sht, &s, b->centre, grid, ref);
 	default:
 		/* pole along z whatever the axis: the same metric, recognised by sphereop */
 		s = ellipsoid_on(r, 2);
-		return analyse_shape(sht, &s, m->height, grid, m->ref);
+		return analyse_shape(sht, &s, b->centre, grid, ref);
 	}
 }
 
-int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out)
+/* Body b as described by a checked spec, centred at c. */
+static void body_of_spec(const struct shcap_mesh_spec *spec, const double *c,
+                         struct shcap_mesh_body *b)
 {
-	struct local_shape s;
-	shcap_mesh *m = NULL;
-	shcap_sht *sht = NULL;
-	double *grid = NULL;
-	int st;
+	b->radius = spec->radius;
+	memcpy(b->centre, c, sizeof b->centre);
+	b->shape = spec->shape;
+	extents(spec, b->axes);
+	b->axis = shcap_mesh_axis(spec);
+	b->reference = spec->reference;
+	memcpy(b->ref_axes, spec->ref_axes, sizeof b->ref_axes);
+}
 
-	*out = NULL;
-	if ((st = shcap_mesh_check(spec)) || (st = mesh_alloc(spec->p, spec->u, &m)))
+/* The spec of body b of m: m's degree and factor, height its centre's y. */
+static void spec_of_body(const shcap_mesh *m, int b, struct shcap_mesh_spec *s)
+{
+	const struct shcap_mesh_body *y = &m->body[b];
+
+	shcap_mesh_spec_default(s);
+	s->p = m->p;
+	s->u = m->u;
+	s->radius = y->radius;
+	s->height = y->centre[1];
+	s->shape = y->shape;
+	memcpy(s->axes, y->axes, sizeof s->axes);
+	s->axis = y->axis;
+	s->reference = y->reference;
+	memcpy(s->ref_axes, y->ref_axes, sizeof s->ref_axes);
+}
+
+/* Check body b's spec, with height the y of its centre c; a refusal of one body among
+ * several names it (numbered from 1). */
+static int check_body(const struct shcap_mesh_spec *spec, const double *c, int b, int nbody,
+                      int status)
+{
+	struct shcap_mesh_spec s = *spec;
+	char msg[300];
+	int k;
+
+	/* y is the height, which shcap_mesh_check judges */
+	for (k = 0; k < 3; k += 2)
+		if (!isfinite(c[k]))
+			return shcap_error(status, "body %d: centre (%g, %g, %g) is not finite",
+			                   b + 1, c[0], c[1], c[2]);
+	s.height = c[1];
+	if (!shcap_mesh_check(&s))
+		return 0;
+	if (nbody == 1 && status == SHCAP_EINVAL)
+		return SHCAP_EINVAL;
+	snprintf(msg, sizeof msg, "%s", shcap_errmsg());
+	if (nbody == 1)
+		return shcap_error(status, "/mesh: %s", msg);
+	return shcap_error(status, "%sbody %d: %s", status == SHCAP_EINVAL ? "" : "/mesh: ",
+	                   b + 1, msg);
+}
+
+/* No two bodies of m may overlap or touch: SHCAP_EINVAL (building) or SHCAP_EFORMAT
+ * (reading) naming the closest pair, numbered from 1, and its gap. */
+static int apart(const shcap_mesh *m, int status)
+{
+	const char *where = status == SHCAP_EINVAL ? "" : "/mesh: ";
+	double g;
+	int pair[2], st;
+
+	if (m->nbody < 2)
+		return 0;
+	if ((st = shcap_mesh_closest(m->p, m->nbody, m->x0, &g, pair)))
 		return st;
-	m->radius = spec->radius;
-	m->height = spec->height;
-	m->shape = spec->shape;
-	m->axis = shcap_mesh_axis(spec);
-	m->reference = spec->reference;
-	memcpy(m->ref_axes, spec->ref_axes, sizeof m->ref_axes);
-	extents(spec, m->axes);
-	s = initial_shape(m);
-	if (!(sht = shcap_sht_alloc(m->p))) {
-		st = SHCAP_ENOMEM;
-		goto done;
+	if (g > 0)
+		return 0;
+	return shcap_error(status, "%sbodies %d and %d %s (gap %g a)", where, pair[0] + 1,
+	                   pair[1] + 1, g < 0 ? "overlap" : "touch", g);
+}
+
+/* Initial and reference coefficients of every body of m (bodies and grids set). */
+static int analyse_bodies(shcap_mesh *m)
+{
+	shcap_sht *sht = shcap_sht_alloc(m->p);
+	double *grid = sht ? malloc(3 * shcap_sht_npoints(sht) * sizeof *grid) : NULL;
+	size_t nb = 3 * m->ncoef;
+	int b, st = 0;
+
+	if (!grid) {
+		shcap_sht_free(sht);
+		return shcap_error(SHCAP_ENOMEM, "no memory for a grid of degree %d", m->p);
 	}
-	if (!(grid = malloc(3 * shcap_sht_npoints(sht) * sizeof *grid))) {
-		st = shcap_error(SHCAP_ENOMEM, "no memory for a grid of degree %d", m->p);
-		goto done;
+	for (b = 0; b < m->nbody && !st; b++) {
+		struct local_shape s = initial_shape(&m->body[b]);
+		if (!(st = analyse_shape(sht, &s, m->body[b].centre, grid, m->x0 + b * nb)))
+			st = analyse_reference(sht, &m->body[b], m->x0 + b * nb, m->ncoef, grid,
+			                       m->ref + b * nb);
 	}
-	memcpy(m->cos_theta, shcap_sht_cos_theta(sht), m->nlat * sizeof *m->cos_theta);
-	memcpy(m->weights, shcap_sht_weights(sht), m->nlat * sizeof *m->weights);
-	if ((st = gauss(m->q, m->cos_theta_fine, m->weights_fine)) ||
-	    (st = analyse_shape(sht, &s, m->height, grid, m->x0)))
-		goto done;
-	st = analyse_reference(sht, m, grid);
-done:
 	free(grid);
 	shcap_sht_free(sht);
-	if (st) {
+	return st;
+}
+
+int shcap_mesh_build_bodies(int nbody, const struct shcap_mesh_spec *spec,
+                            const double *centre, shcap_mesh **out)
+{
+	shcap_mesh *m = NULL;
+	int b, st;
+
+	*out = NULL;
+	if (nbody < 1 || nbody > SHCAP_MESH_BODIES_MAX)
+		return shcap_error(SHCAP_EINVAL, "%d bodies: expected 1 to %d", nbody,
+		                   SHCAP_MESH_BODIES_MAX);
+	for (b = 0; b < nbody; b++) {
+		if (spec[b].p != spec[0].p || spec[b].u != spec[0].u)
+			return shcap_error(SHCAP_EINVAL, "body %d: degree %d and factor %d are not "
+			                   "body 1's (%d, %d)", b + 1, spec[b].p, spec[b].u,
+			                   spec[0].p, spec[0].u);
+		if ((st = check_body(&spec[b], centre + 3 * b, b, nbody, SHCAP_EINVAL)))
+			return st;
+	}
+	if ((st = mesh_alloc(spec[0].p, spec[0].u, nbody, &m)))
+		return st;
+	for (b = 0; b < nbody; b++)
+		body_of_spec(&spec[b], centre + 3 * b, &m->body[b]);
+	one_body_fields(m);
+	if ((st = gauss(m->p, m->cos_theta, m->weights)) ||
+	    (st = gauss(m->q, m->cos_theta_fine, m->weights_fine)) ||
+	    (st = analyse_bodies(m)) || (st = apart(m, SHCAP_EINVAL))) {
 		shcap_mesh_free(m);
 		return st;
 	}
@@ -493,31 +604,78 @@ done:
 	return 0;
 }
 
-static int spec_of(const shcap_mesh *m, struct shcap_mesh_spec *s)
+int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out)
 {
-	s->p = m->p;
-	s->u = m->u;
-	s->radius = m->radius;
-	s->height = m->height;
-	s->shape = m->shape;
-	memcpy(s->axes, m->axes, sizeof s->axes);
-	s->axis = m->axis;
-	s->reference = m->reference;
-	memcpy(s->ref_axes, m->ref_axes, sizeof s->ref_axes);
-	return 0;
+	double c[3] = { 0, spec->height, 0 };
+
+	return shcap_mesh_build_bodies(1, spec, c, out);
+}
+
+/* Whether m is written in the layout of files older than several bodies: one body
+ * centred on the y axis (shcap(5)). */
+static int one_body_layout(const shcap_mesh *m)
+{
+	return m->nbody == 1 && m->body[0].centre[0] == 0 && m->body[0].centre[2] == 0;
+}
+
+/* The string attribute name of /mesh: for each body the text text() gives of its spec,
+ * separated by single spaces (one body: its text alone). */
+static int write_words(const shcap_mesh *m, shcap_h5 *f, const char *name,
+                       int (*text)(const struct shcap_mesh_spec *, char *, size_t))
+{
+	struct shcap_mesh_spec s;
+	size_t size = (size_t)m->nbody * 128, len = 0;
+	char *buf = malloc(size);
+	int b, st = 0;
+
+	if (!buf)
+		return shcap_error(SHCAP_ENOMEM, "no memory for /mesh attribute %s", name);
+	for (b = 0; b < m->nbody && !st; b++) {
+		spec_of_body(m, b, &s);
+		if (b)
+			buf[len++] = ' ';
+		if (!(st = text(&s, buf + len, size - len)))
+			len += strlen(buf + len);
+	}
+	if (!st)
+		st = shcap_h5_set_string(f, "/mesh", name, buf);
+	free(buf);
+	return st;
+}
+
+static int axis_text(const struct shcap_mesh_spec *s, char *buf, size_t n)
+{
+	return snprintf(buf, n, "%c", axis_name[s->axis]) == 1 ? 0 :
+	       shcap_error(SHCAP_EINVAL, "no room for an axis");
+}
+
+/* What only a file of several bodies holds: /mesh@bodies, /mesh/centre, /mesh/body_radius. */
+static int write_bodies(const shcap_mesh *m, shcap_h5 *f)
+{
+	size_t n = (size_t)m->nbody, d2[2] = { n, 3 };
+	double *v = malloc(4 * n * sizeof *v);
+	int st;
+
+	if (!v)
+		return shcap_error(SHCAP_ENOMEM, "no memory for %zu bodies' centres", n);
+	for (size_t b = 0; b < n; b++) {
+		memcpy(v + 3 * b, m->body[b].centre, 3 * sizeof *v);
+		v[3 * n + b] = m->body[b].radius;
+	}
+	if (!(st = shcap_h5_set_int(f, "/mesh", "bodies", m->nbody, NULL)) &&
+	    !(st = shcap_h5_write_doubles(f, "/mesh/centre", 2, d2, v, SHCAP_U_LENGTH)))
+		st = shcap_h5_write_doubles(f, "/mesh/body_radius", 1, &n, v + 3 * n,
+		                            SHCAP_U_LENGTH);
+	free(v);
+	return st;
 }
 
 int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f)
 {
-	struct shcap_mesh_spec spec;
-	size_t d2[2] = { 3, m->ncoef }, dl = m->nlat, dlf = m->nlat_fine;
-	char shape[128], ref[128], axis[2] = { axis_name[m->axis], 0 };
+	size_t d2[2] = { 3 * (size_t)m->nbody, m->ncoef }, dl = m->nlat, dlf = m->nlat_fine;
 	int st;
 
-	spec_of(m, &spec);
-	if ((st = shcap_mesh_shape_text(&spec, shape, sizeof shape)) ||
-	    (st = shcap_mesh_reference_text(&spec, ref, sizeof ref)) ||
-	    (st = shcap_h5_mkgroup(f, "/mesh")) ||
+	if ((st = shcap_h5_mkgroup(f, "/mesh")) ||
 	    (st = shcap_h5_set_int(f, "/mesh", "degree", m->p, NULL)) ||
 	    (st = shcap_h5_set_int(f, "/mesh", "upsample", m->u, NULL)) ||
 	    (st = shcap_h5_set_int(f, "/mesh", "fine_degree", m->q, NULL)) ||
@@ -528,9 +686,9 @@ int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f)
 	    (st = shcap_h5_set_int(f, "/mesh", "ncoef", (long)m->ncoef, NULL)) ||
 	    (st = shcap_h5_set_double(f, "/mesh", "radius", m->radius, SHCAP_U_LENGTH)) ||
 	    (st = shcap_h5_set_double(f, "/mesh", "height", m->height, SHCAP_U_LENGTH)) ||
-	    (st = shcap_h5_set_string(f, "/mesh", "shape", shape)) ||
-	    (st = shcap_h5_set_string(f, "/mesh", "axis", axis)) ||
-	    (st = shcap_h5_set_string(f, "/mesh", "reference_shape", ref)) ||
+	    (st = write_words(m, f, "shape", shcap_mesh_shape_text)) ||
+	    (st = write_words(m, f, "axis", axis_text)) ||
+	    (st = write_words(m, f, "reference_shape", shcap_mesh_reference_text)) ||
 	    (st = shcap_h5_set_string(f, "/mesh", "basis", BASIS)) ||
 	    (st = shcap_h5_write_doubles(f, "/mesh/position", 2, d2, m->x0, SHCAP_U_LENGTH)) ||
 	    (st = shcap_h5_write_doubles(f, "/mesh/reference", 2, d2, m->ref, SHCAP_U_LENGTH)) ||
@@ -541,7 +699,7 @@ int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f)
 	    (st = shcap_h5_write_doubles(f, "/mesh/weights_fine", 1, &dlf, m->weights_fine,
 	                                 SHCAP_U_NONE)))
 		return st;
-	return 0;
+	return one_body_layout(m) ? 0 : write_bodies(m, f);
 }
 
 /* An integer attribute of /mesh that must lie in lo..hi. */
@@ -605,58 +763,80 @@ static int read_doubles(shcap_h5 *f, const char *path, int rank, const size_t *d
 	return st ? st : finite(path, v, n);
 }
 
-/* The initial surface itself (not only its stated height) must lie in the fluid y > 0:
+/* Each initial surface itself (not only its stated centre) must lie in the fluid y > 0:
  * its y on the grid of degree p. */
 static int above_wall(const shcap_mesh *m)
 {
 	shcap_sht *sht = shcap_sht_alloc(m->p);
-	double *y = sht ? malloc(shcap_sht_npoints(sht) * sizeof *y) : NULL, low = INFINITY;
+	double *y = sht ? malloc(shcap_sht_npoints(sht) * sizeof *y) : NULL, low;
 	size_t i;
-	int st = 0;
+	int b, st = 0;
 
 	if (!y) {
 		shcap_sht_free(sht);
 		return shcap_error(SHCAP_ENOMEM, "no memory for a grid of degree %d", m->p);
 	}
-	if (!(st = shcap_sht_synthesise(sht, m->x0 + m->ncoef, y))) {
-		for (i = 0; i < shcap_sht_npoints(sht); i++)
+	for (b = 0; b < m->nbody && !st; b++) {
+		if ((st = shcap_sht_synthesise(sht, m->x0 + (3 * b + 1) * m->ncoef, y)))
+			break;
+		for (low = INFINITY, i = 0; i < shcap_sht_npoints(sht); i++)
 			low = fmin(low, y[i]);
-		if (!(low > 0))
+		if (!(low > 0) && m->nbody == 1)
 			st = shcap_error(SHCAP_EFORMAT, "/mesh/position: the capsule cuts the wall "
 			                 "y = 0: a grid point is at y = %g", low);
+		else if (!(low > 0))
+			st = shcap_error(SHCAP_EFORMAT, "/mesh/position: body %d cuts the wall "
+			                 "y = 0: a grid point is at y = %g", b + 1, low);
 	}
 	free(y);
 	shcap_sht_free(sht);
 	return st;
 }
 
-/* The text attribute name of /mesh, parsed into spec by parse; a refusal names it. */
+/* The text attribute name of /mesh, n words separated by single spaces (one body: the
+ * whole text), word b parsed into spec[b] by parse; a refusal names the attribute (and
+ * the body, among several). */
 static int text_attr(shcap_h5 *f, const char *name,
                      int (*parse)(const char *, struct shcap_mesh_spec *),
-                     struct shcap_mesh_spec *spec)
+                     int n, struct shcap_mesh_spec *spec)
 {
-	char *text = NULL, msg[300];
-	int st = shcap_h5_get_string(f, "/mesh", name, &text);
+	char *text = NULL, *w, *sp, msg[300];
+	int st = shcap_h5_get_string(f, "/mesh", name, &text), b, words = 1;
 
-	if (!st && parse(text, spec)) {
+	for (w = text; !st && n > 1 && *w; w++)
+		words += *w == ' ';
+	if (!st && words != n)
+		st = shcap_error(SHCAP_EFORMAT, "/mesh attribute %s has %d words, expected %d "
+		                 "(one per body, separated by single spaces)", name, words, n);
+	for (b = 0, w = text; !st && b < n; b++, w = sp + 1) {
+		sp = n > 1 ? strchr(w, ' ') : NULL;
+		if (sp)
+			*sp = 0;
+		else
+			sp = w + strlen(w) - 1;
+		if (!parse(w, &spec[b]))
+			continue;
 		snprintf(msg, sizeof msg, "%s", shcap_errmsg());
-		st = shcap_error(SHCAP_EFORMAT, "/mesh attribute %s: %s", name, msg);
+		if (n == 1)
+			st = shcap_error(SHCAP_EFORMAT, "/mesh attribute %s: %s", name, msg);
+		else
+			st = shcap_error(SHCAP_EFORMAT, "/mesh attribute %s, body %d: %s", name,
+			                 b + 1, msg);
 	}
 	free(text);
 	return st;
 }
 
-int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
-{
-	struct shcap_mesh_spec spec;
-	shcap_mesh *m = NULL;
-	int p, u, q, nlat, nlon, nlatf, nlonf, nc, st;
-	size_t d2[2], dl, dlf;
+/* The sizes every /mesh states, checked against one another. */
+struct sizes {
+	int p, u, q, nbody;
+};
 
-	*out = NULL;
-	if (!shcap_h5_has(f, "/mesh"))
-		return shcap_error(SHCAP_EFORMAT, "no group /mesh");
-	shcap_mesh_spec_default(&spec);
+static int read_sizes(shcap_h5 *f, struct sizes *z)
+{
+	int q, nlat, nlon, nlatf, nlonf, nc, p, u, st;
+
+	z->nbody = 1;
 	if ((st = get_int(f, "degree", 1, SHCAP_MESH_PMAX, &p)) ||
 	    (st = get_int(f, "upsample", 1, SHCAP_MESH_UMAX, &u)) ||
 	    (st = get_int(f, "fine_degree", 1, SHCAP_SHT_PMAX, &q)) ||
@@ -669,50 +849,111 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
 	    (st = get_int(f, "nlon_fine", 0, 1L << 30, &nlonf)) ||
 	    (st = expect("nlon_fine", nlonf, 2 * q + 2, p)) ||
 	    (st = get_int(f, "ncoef", 0, 1L << 30, &nc)) ||
-	    (st = expect("ncoef", nc, (long)(p + 1) * (p + 1), p)) ||
-	    (st = shcap_h5_get_double(f, "/mesh", "radius", &spec.radius)) ||
-	    (st = shcap_h5_get_double(f, "/mesh", "height", &spec.height)))
-		goto done;
-	if (!(isfinite(spec.radius) && spec.radius > 0) || !isfinite(spec.height)) {
-		st = shcap_error(SHCAP_EFORMAT, "/mesh radius %g or height %g out of range",
-		                 spec.radius, spec.height);
+	    (st = expect("ncoef", nc, (long)(p + 1) * (p + 1), p)))
+		return st;
+	/* files older than several bodies hold one */
+	if (shcap_h5_has_attr(f, "/mesh", "bodies") &&
+	    (st = get_int(f, "bodies", 1, SHCAP_MESH_BODIES_MAX, &z->nbody)))
+		return st;
+	z->p = p, z->u = u, z->q = q;
+	return 0;
+}
+
+/* Centres and radii of the n bodies: /mesh/centre and /mesh/body_radius, whose first
+ * body must be the one /mesh@radius and @height describe; for a file without them
+ * (one body) the centre (0, height, 0). */
+static int read_centres(shcap_h5 *f, int n, double radius, double height, double *c,
+                        double *r)
+{
+	size_t d2[2] = { (size_t)n, 3 }, d1 = (size_t)n;
+	int st;
+
+	if (n == 1 && !shcap_h5_has(f, "/mesh/centre") && !shcap_h5_has(f, "/mesh/body_radius")) {
+		c[0] = c[2] = 0, c[1] = height, r[0] = radius;
+		return 0;
+	}
+	if ((st = read_doubles(f, "/mesh/centre", 2, d2, c, 3 * d1)) ||
+	    (st = read_doubles(f, "/mesh/body_radius", 1, &d1, r, d1)))
+		return st;
+	if (r[0] != radius || c[1] != height)
+		return shcap_error(SHCAP_EFORMAT, "/mesh radius %g and height %g are not body 1's "
+		                   "(radius %g, centre y %g)", radius, height, r[0], c[1]);
+	return 0;
+}
+
+/* Every body's parameters (shape, axis, reference, centre, radius), each checked as
+ * shcap-mesh checks what it builds, into m->body. */
+static int read_bodies(shcap_h5 *f, shcap_mesh *m)
+{
+	int n = m->nbody, b, st;
+	struct shcap_mesh_spec *spec = malloc(n * sizeof *spec);
+	double *c = malloc(4 * (size_t)n * sizeof *c), *r = c + 3 * n, radius, height;
+
+	if (!spec || !c) {
+		st = shcap_error(SHCAP_ENOMEM, "no memory for %d bodies", n);
 		goto done;
 	}
-	if ((st = text_attr(f, "shape", shcap_mesh_parse_shape, &spec)) ||
-	    (st = text_attr(f, "reference_shape", shcap_mesh_parse_reference, &spec)))
+	if ((st = shcap_h5_get_double(f, "/mesh", "radius", &radius)) ||
+	    (st = shcap_h5_get_double(f, "/mesh", "height", &height)))
 		goto done;
-	/* files older than the axis have every pole along z */
-	spec.axis = 2;
-	if (shcap_h5_has_attr(f, "/mesh", "axis") &&
-	    (st = text_attr(f, "axis", shcap_mesh_parse_axis, &spec)))
+	if (!(isfinite(radius) && radius > 0) || !isfinite(height)) {
+		st = shcap_error(SHCAP_EFORMAT, "/mesh radius %g or height %g out of range",
+		                 radius, height);
+		goto done;
+	}
+	if ((st = read_centres(f, n, radius, height, c, r)))
+		goto done;
+	for (b = 0; b < n; b++) {
+		shcap_mesh_spec_default(&spec[b]);
+		spec[b].p = m->p, spec[b].u = m->u, spec[b].radius = r[b];
+		/* files older than the axis have every pole along z */
+		spec[b].axis = 2;
+		if (!(r[b] > 0)) {
+			st = shcap_error(SHCAP_EFORMAT, "/mesh/body_radius: body %d has radius %g",
+			                 b + 1, r[b]);
+			goto done;
+		}
+	}
+	if ((st = text_attr(f, "shape", shcap_mesh_parse_shape, n, spec)) ||
+	    (st = text_attr(f, "reference_shape", shcap_mesh_parse_reference, n, spec)) ||
+	    (shcap_h5_has_attr(f, "/mesh", "axis") &&
+	     (st = text_attr(f, "axis", shcap_mesh_parse_axis, n, spec))))
 		goto done;
 	/* what shcap-mesh refuses to build, no reader takes: a capsule through the wall */
-	spec.p = p, spec.u = u;
-	if (shcap_mesh_check(&spec)) {
-		char msg[300];
-		snprintf(msg, sizeof msg, "%s", shcap_errmsg());
-		st = shcap_error(SHCAP_EFORMAT, "/mesh: %s", msg);
+	for (b = 0; b < n && !st; b++)
+		if (!(st = check_body(&spec[b], c + 3 * b, b, n, SHCAP_EFORMAT)))
+			body_of_spec(&spec[b], c + 3 * b, &m->body[b]);
+done:
+	free(spec);
+	free(c);
+	return st;
+}
+
+int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out)
+{
+	struct sizes z;
+	shcap_mesh *m = NULL;
+	size_t d2[2], dl, dlf, nx;
+	int st;
+
+	*out = NULL;
+	if (!shcap_h5_has(f, "/mesh"))
+		return shcap_error(SHCAP_EFORMAT, "no group /mesh");
+	if ((st = read_sizes(f, &z)) || (st = mesh_alloc(z.p, z.u, z.nbody, &m)) ||
+	    (st = read_bodies(f, m)))
 		goto done;
-	}
-	if ((st = mesh_alloc(p, u, &m)))
-		goto done;
-	m->radius = spec.radius;
-	m->height = spec.height;
-	m->shape = spec.shape;
-	m->axis = spec.axis;
-	m->reference = spec.reference;
-	memcpy(m->ref_axes, spec.ref_axes, sizeof m->ref_axes);
-	extents(&spec, m->axes);
-	d2[0] = 3, d2[1] = m->ncoef, dl = m->nlat, dlf = m->nlat_fine;
-	if ((st = read_doubles(f, "/mesh/position", 2, d2, m->x0, 3 * m->ncoef)) ||
-	    (st = read_doubles(f, "/mesh/reference", 2, d2, m->ref, 3 * m->ncoef)) ||
+	one_body_fields(m);
+	d2[0] = 3 * (size_t)m->nbody, d2[1] = m->ncoef, dl = m->nlat, dlf = m->nlat_fine;
+	nx = d2[0] * d2[1];
+	if ((st = read_doubles(f, "/mesh/position", 2, d2, m->x0, nx)) ||
+	    (st = read_doubles(f, "/mesh/reference", 2, d2, m->ref, nx)) ||
 	    (st = read_doubles(f, "/mesh/cos_theta", 1, &dl, m->cos_theta, dl)) ||
 	    (st = read_doubles(f, "/mesh/weights", 1, &dl, m->weights, dl)) ||
 	    (st = read_doubles(f, "/mesh/cos_theta_fine", 1, &dlf, m->cos_theta_fine, dlf)) ||
 	    (st = read_doubles(f, "/mesh/weights_fine", 1, &dlf, m->weights_fine, dlf)) ||
-	    (st = same_grid("cos_theta", m->cos_theta, m->weights, p)) ||
-	    (st = same_grid("cos_theta_fine", m->cos_theta_fine, m->weights_fine, q)) ||
-	    (st = above_wall(m)))
+	    (st = same_grid("cos_theta", m->cos_theta, m->weights, z.p)) ||
+	    (st = same_grid("cos_theta_fine", m->cos_theta_fine, m->weights_fine, z.q)) ||
+	    (st = above_wall(m)) || (st = apart(m, SHCAP_EFORMAT)))
 		goto done;
 done:
 	if (st) {

@@ -127,14 +127,25 @@ double shcap_mesh_lowest(const struct shcap_mesh_spec *spec);
  * is at y <= 0). */
 int shcap_mesh_check(const struct shcap_mesh_spec *spec);
 
-/* Build the mesh described by spec; *out freed with shcap_mesh_free. */
+/* Build the mesh described by spec (one body centred at (0, H, 0)); *out freed with
+ * shcap_mesh_free. */
 int shcap_mesh_build(const struct shcap_mesh_spec *spec, shcap_mesh **out);
-/* Write group /mesh of f (creating it, or overwriting what it holds). */
+/* Build nbody (1 to SHCAP_MESH_BODIES_MAX) bodies: body b as spec[b] describes it
+ * (every spec[b] of the same degree and factor; spec[b].height is not used), centred at
+ * centre[3b..3b+2] (units a). SHCAP_EINVAL naming the first bad body ("body 2: ...",
+ * numbered from 1) for a spec that shcap_mesh_check refuses with that centre's y as its
+ * height; shcap_mesh_build's messages for one body. */
+int shcap_mesh_build_bodies(int nbody, const struct shcap_mesh_spec *spec,
+                            const double *centre, shcap_mesh **out);
+/* Write group /mesh of f (creating it, or overwriting what it holds): one body centred
+ * on the y axis in the layout of files older than several bodies, byte for byte; else
+ * with /mesh@bodies, /mesh/centre and /mesh/body_radius (shcap(5)). */
 int shcap_mesh_write(const shcap_mesh *m, shcap_h5 *f);
 /* Read and validate group /mesh of f: degree and factor in range, every size and
- * dataset shape consistent with the degree, shape, axis and reference_shape known (an
+ * dataset shape consistent with the degree and the number of bodies (an absent
+ * /mesh@bodies is 1), shape, axis and reference_shape known, one word per body (an
  * absent axis is z, as in files older than it), grid nodes those of lib/sht, values
- * finite, the surface above the wall. SHCAP_EFORMAT with the first problem found. */
+ * finite, every surface above the wall. SHCAP_EFORMAT with the first problem found. */
 int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out);
 /* The mesh m at degree p (same factor u, fine degree u p): its initial and reference
  * coefficients truncated (or zero-padded) to degree p, the grids of degree p. The
@@ -142,5 +153,25 @@ int shcap_mesh_read(shcap_h5 *f, shcap_mesh **out);
  * degree out of range. */
 int shcap_mesh_resize(const shcap_mesh *m, int p, shcap_mesh **out);
 void shcap_mesh_free(shcap_mesh *m);
+
+/* Distances between surfaces of degree p (1 to SHCAP_MESH_PMAX), each 3 ncoef
+ * coefficients as in x0 (lib/meshgap.c). From the nearest nodes of a sampling grid of
+ * degree max(p, 8), Newton steps on the labels (in a chart without the poles'
+ * singularity, derivatives by differences) find the nearest points to round-off.
+ * shcap_mesh_gap: the signed surface-to-surface gap of xa and xb (units a): their
+ * distance when apart (surfaces nearer than 1e-10 touch: gap 0); when they overlap,
+ * minus the depth of the deepest point of either inside the other, which for two
+ * spheres neither of which holds the other's centre is |c1 - c2| - r1 - r2. Measured
+ * (t-meshgap): spheres and ellipsoids on a common axis to 1e-13; 0.3 ms a pair at
+ * p = 12 when apart, 2.5 ms when they overlap (the depth is a minimum over one
+ * surface of the distance to the other, a search within a search). */
+int shcap_mesh_gap(int p, const double *xa, const double *xb, double *gap);
+/* The lowest y of the surface x: its gap to the wall y = 0 (units a). */
+int shcap_mesh_wall_gap(int p, const double *x, double *gap);
+/* The smallest shcap_mesh_gap over the pairs of nbody surfaces x (3 ncoef each, body
+ * after body) and the pair (pair[0] < pair[1], numbered from 0); pairs whose bounding
+ * spheres (from the coefficients, a rigorous bound) are farther apart than the best gap
+ * so far are skipped. *gap = INFINITY and pair -1 for one body. */
+int shcap_mesh_closest(int p, int nbody, const double *x, double *gap, int *pair);
 
 #endif
