@@ -59,6 +59,31 @@ def show(run, moments=None):
             print("d_hat_units", text(m["d_hat"].attrs["units"]))
 
 
+# The suspension's datasets of /moments (several bodies, shcap(5)), one per state; every
+# other dataset but t and gamma has a dimension of bodies after the first.
+TOTALS = ("stresslet_total", "volume_total", "dN_total", "relative", "gap", "gap_pair")
+
+
+def body_moments(moments, body):
+    """The moments of body B (1..N) of a file of shcap-moments, as {name: array} with
+    the output times first: centroid (nt, 3), stresslet (nt, 3, 3), d_hat (nt,), ... and
+    their NAME_err; a file of one body (no /moments@bodies) is body 1. The suspension's
+    totals (TOTALS) are left out: read them as m["stresslet_total"][:]."""
+    with h5py.File(moments, "r") as f:
+        m = f["/moments"]
+        n = int(m.attrs.get("bodies", 1))
+        if not 1 <= body <= n:
+            raise ValueError("body %d: %s holds bodies 1 to %d" % (body, moments, n))
+        out = {}
+        for name, d in m.items():
+            base = name[:-4] if name.endswith("_err") else name
+            if not isinstance(d, h5py.Dataset) or base in TOTALS:
+                continue
+            per_state = n == 1 or name in ("t", "gamma")
+            out[name] = d[:] if per_state else d[:, body - 1, ...]
+        return out
+
+
 def plot(moments, png):
     import matplotlib
     matplotlib.use("Agg")                  # no display needed
