@@ -462,6 +462,27 @@ static int drop_motion(shcap_capsule *c, double *u_coef)
 	return 0;
 }
 
+int shcap_capsule_project_motion(shcap_capsule *c, double *v_coef)
+{
+	if (c->scene.law != SHCAP_LAW_TENSION)
+		return 0;
+	if (!c->evals)
+		return shcap_error(SHCAP_EINVAL, "no evaluation yet to project");
+	return drop_motion(c, v_coef);
+}
+
+int shcap_capsule_last_load(const shcap_capsule *c, struct shcap_capsule_load *load)
+{
+	if (!c->evals)
+		return shcap_error(SHCAP_EINVAL, "no load yet: the capsule was not evaluated");
+	load->q = c->q;
+	load->nq = shcap_sht_npoints(c->sht_q);
+	load->x = shcap_membrane_position(c->mem);
+	load->normal = shcap_membrane_normal(c->mem);
+	load->g_coef = c->fc;
+	return 0;
+}
+
 int shcap_capsule_motion(shcap_capsule *c, double t, const double *x_coef, double *v_coef)
 {
 	int st = shcap_capsule_velocity(c, t, x_coef, v_coef);

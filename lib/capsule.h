@@ -103,6 +103,28 @@ const char *shcap_capsule_terms(const shcap_capsule *c);
  * first evaluation. */
 void shcap_capsule_load_force(const shcap_capsule *c, double force[3]);
 
+/* The load of the last evaluation as a source of the velocity it induces elsewhere
+ * (the term of this body at another's nodes, bodies.h): on the fine grid of degree q,
+ * nq = (q+1)(2q+2) nodes, the positions x and outward normals normal (3 x nq each,
+ * component-major) and the coefficients g_coef (3 x (q+1)^2) of the force density per
+ * unit parameter area f dS/dOmega, filtered as the single layer took it (with bending, to
+ * degree p). The velocity it induces at a point x0 is (1/(8 pi Ca)) int G(x0, X) g dOmega;
+ * with lambda != 1 the velocity of the membrane adds a double layer that this does not
+ * carry. The arrays stay valid until the next evaluation. SHCAP_EINVAL before the first. */
+struct shcap_capsule_load {
+	int q;
+	size_t nq;
+	const double *x, *normal;
+	const double *g_coef;
+};
+int shcap_capsule_last_load(const shcap_capsule *c, struct shcap_capsule_load *load);
+
+/* For a drop (law tension), v_coef (3 x (p+1)^2) <- the motion of its parameterisation
+ * (shcap_capsule_motion) for the fluid velocity v_coef of the surface of the last
+ * evaluation; nothing for a capsule. The motion of a drop among others: its velocity,
+ * the others' terms added, then this. */
+int shcap_capsule_project_motion(shcap_capsule *c, double *v_coef);
+
 int shcap_capsule_degree(const shcap_capsule *c);
 int shcap_capsule_fine_degree(const shcap_capsule *c);
 const struct shcap_scene *shcap_capsule_scene(const shcap_capsule *c);

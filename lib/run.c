@@ -118,7 +118,10 @@ struct leg {
 	shcap_h5 *f;
 	const char *group;
 	const shcap_mesh *mesh;
-	shcap_capsule *cap;
+	int nbody;           /* bodies of the mesh */
+	size_t nc;           /* coefficients of a component row over all bodies, nbody ncoef */
+	shcap_capsule *cap;  /* one body: its capsule (bodies wraps it); NULL for several */
+	shcap_bodies *bodies;
 	shcap_stepper *stp;
 	double *x, *u, t, h;
 	size_t n;            /* states stored */
@@ -126,29 +129,40 @@ struct leg {
 	double *g, *xg;      /* with an estimate, the run's leg: the step errors' sum, x + g */
 	int pc;              /* and the companion's degree */
 	shcap_capsule *cap_g; /* the velocity of x + g (its own: a contrast's GMRES history) */
-	double *ug, drift[3], t_drift; /* u(x + g), its translation change at t_drift */
+	shcap_bodies *bodies_g;
+	double *ug, *drift, t_drift; /* u(x + g), each body's translation change at t_drift */
 };
 
 static void leg_free(struct leg *L)
 {
 	shcap_stepper_free(L->stp);
+	shcap_bodies_free(L->bodies);
 	shcap_capsule_free(L->cap);
+	shcap_bodies_free(L->bodies_g);
 	shcap_capsule_free(L->cap_g);
 	free(L->x);
 	free(L->g);
 }
 
-/* A capsule on mesh m for the scene, with the run's quadrature and solve tolerances. */
-static int capsule_open(shcap_capsule **cap, const shcap_mesh *m,
-                        const struct shcap_scene *scene, const struct shcap_run_params *par)
+/* The bodies of mesh m (one: its capsule) for the scene, with the run's quadrature and
+ * solve tolerances. */
+static int bodies_open(shcap_bodies **b, shcap_capsule **cap, const shcap_mesh *m,
+                       const struct shcap_scene *scene, const struct shcap_run_params *par)
 {
-	int st;
+	int n = m->nbody > 1 ? m->nbody : 1, st = 0;
 
-	if (!(*cap = shcap_capsule_alloc(m->p, m->q, m->ref, scene)))
+	if (n == 1 && (*cap = shcap_capsule_alloc(m->p, m->q, m->ref, scene)))
+		*b = shcap_bodies_wrap(*cap);
+	else if (n > 1)
+		*b = shcap_bodies_alloc(n, m->p, m->q, m->ref, scene);
+	if (!*b)
 		return SHCAP_EINVAL;
-	if ((st = shcap_capsule_set_quad_tol(*cap, par->quad_tol)))
+	if ((st = shcap_bodies_set_quad_tol(*b, par->quad_tol)))
 		return st;
-	return shcap_capsule_set_solve_tol(*cap, shcap_run_solve_tol(par->tol));
+	for (int i = 0; i < n && !st; i++)
+		st = shcap_capsule_set_solve_tol(shcap_bodies_capsule(*b, i),
+		                                 shcap_run_solve_tol(par->tol));
+	return st;
 }
 
 /* The capsule and stepper of mesh m; limits may differ from the scene's (companion). */
@@ -156,20 +170,40 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
                      const struct shcap_run_params *par,
                      const struct shcap_stepper_limits *limits, const char *op_path)
 {
-	size_t nc = m->ncoef;
+	size_t nc;
+	double *v0;
 	int st;
 
 	memset(L, 0, sizeof *L);
 	L->f = f, L->group = group, L->mesh = m;
-	if (!(L->x = malloc(6 * nc * sizeof *L->x)))
+	L->nbody = m->nbody > 1 ? m->nbody : 1;
+	L->nc = nc = m->ncoef * (size_t)L->nbody;
+	if (!(L->x = malloc((6 * nc + (size_t)L->nbody) * sizeof *L->x)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the state");
-	L->u = L->x + 3 * nc;
-	if ((st = capsule_open(&L->cap, m, &par->scene, par)))
+	L->u = L->x + 3 * nc, v0 = L->u + 3 * nc;
+	if ((st = bodies_open(&L->bodies, &L->cap, m, &par->scene, par)))
 		return st;
-	if (!(L->stp = shcap_stepper_alloc_file(L->cap, par->method, par->tol, limits, op_path)))
+	if (!(L->stp = shcap_stepper_alloc_bodies(L->bodies, par->method, par->tol, limits,
+	                                          op_path)))
 		return strstr(shcap_errmsg(), "operator") && op_path ? SHCAP_EFORMAT : SHCAP_EINVAL;
-	shcap_stepper_set_volume0(L->stp, shcap_capsule_volume(L->cap, m->x0));
+	for (int i = 0; i < L->nbody; i++)
+		v0[i] = shcap_capsule_volume(shcap_bodies_capsule(L->bodies, i),
+		                             m->x0 + 3 * m->ncoef * i);
+	shcap_stepper_set_volumes0(L->stp, v0);
 	return 0;
+}
+
+/* The state's velocity at the leg's time, and with several bodies the smallest gap of
+ * that evaluation, appended before the state (whose time is appended last). */
+static int leg_velocity(struct leg *L, int with_gap)
+{
+	int st = shcap_bodies_velocity(L->bodies, L->t, L->x, L->u), pair[2];
+	double gap;
+
+	if (st || L->nbody == 1 || !with_gap)
+		return st;
+	gap = shcap_bodies_gap(L->bodies, pair);
+	return shcap_state_append_gap(L->f, gap, pair);
 }
 
 /* ---- the time part of an estimate: x + g and the space factor at every output ---- */
@@ -185,31 +219,36 @@ static const char *const EST = "/estimate", *const EST_TIME = "/estimate/time",
  * measured for the next interval. */
 static int estimate_drift(struct leg *L, int first)
 {
-	size_t nc = L->mesh->ncoef;
+	size_t nc = L->mesh->ncoef, nb = 3 * nc;
 	int st;
 
-	for (int c = 0; c < 3 && !first; c++)
-		L->g[c * nc] += L->drift[c] * (L->t - L->t_drift);
-	for (size_t i = 0; i < 3 * nc; i++)
+	for (int b = 0; b < L->nbody && !first; b++)
+		for (int c = 0; c < 3; c++)
+			L->g[b * nb + c * nc] += L->drift[3 * b + c] * (L->t - L->t_drift);
+	for (size_t i = 0; i < 3 * L->nc; i++)
 		L->xg[i] = L->x[i] + L->g[i];
-	if ((st = shcap_capsule_velocity(L->cap_g, L->t, L->xg, L->ug)))
+	if ((st = shcap_bodies_velocity(L->bodies_g, L->t, L->xg, L->ug)))
 		return st;
-	for (int c = 0; c < 3; c++)
-		L->drift[c] = L->ug[c * nc] - L->u[c * nc];
+	for (int b = 0; b < L->nbody; b++)
+		for (int c = 0; c < 3; c++)
+			L->drift[3 * b + c] = L->ug[b * nb + c * nc] - L->u[b * nb + c * nc];
 	L->t_drift = L->t;
 	return 0;
 }
 
 static int estimate_append(struct leg *L)
 {
-	double F = shcap_estimate_space_factor(L->mesh->p, L->pc, L->u);
+	double F = 0;
 	int st;
 
+	for (int b = 0; b < L->nbody; b++) /* the largest of the bodies' */
+		F = fmax(F, shcap_estimate_space_factor(L->mesh->p, L->pc,
+		                                        L->u + 3 * L->mesh->ncoef * b));
 	if ((st = estimate_drift(L, L->t == 0)))
 		return st;
 	if ((st = shcap_h5_series_append(L->f, EST_F, &F, 1)))
 		return st;
-	return shcap_state_append_in(L->f, EST_TIME, L->mesh->ncoef, L->t, L->xg, NULL, 0);
+	return shcap_state_append_in(L->f, EST_TIME, L->nc, L->t, L->xg, NULL, 0);
 }
 
 static int estimate_create(struct leg *L, const struct shcap_run_params *par)
@@ -226,7 +265,8 @@ static int estimate_create(struct leg *L, const struct shcap_run_params *par)
 	    (st = shcap_h5_set_int(L->f, EST, "space_degree", L->pc, NULL)) ||
 	    (st = shcap_h5_set_int(L->f, EST, "complete", 0, NULL)) ||
 	    (st = shcap_h5_set_string(L->f, EST, "status", "running")) ||
-	    (st = shcap_state_create_in(L->f, EST_TIME, L->mesh->ncoef, &par->scene, 0)) ||
+	    (st = shcap_state_create_bodies_in(L->f, EST_TIME, L->nbody, L->mesh->ncoef,
+	                                       &par->scene, 0)) ||
 	    (st = shcap_h5_series_create(L->f, EST_F, 0, NULL, "1")))
 		return st;
 	return 0;
@@ -237,16 +277,16 @@ static int estimate_create(struct leg *L, const struct shcap_run_params *par)
 static int estimate_alloc(struct leg *L, const struct shcap_run_params *par)
 {
 	int st;
-	size_t nc = 3 * L->mesh->ncoef;
+	size_t nc = 3 * L->nc;
 
 	if ((L->pc = shcap_estimate_degree(L->mesh->p)) < 0)
 		return shcap_error(SHCAP_EINVAL, "--estimate needs a degree p >= %d (the companion "
 		                   "is at degree max(4, p/2)), the mesh has p = %d",
 		                   SHCAP_ESTIMATE_PMIN, L->mesh->p);
-	if (!(L->g = calloc(3 * nc, sizeof *L->g)))
+	if (!(L->g = calloc(3 * nc + 3 * (size_t)L->nbody, sizeof *L->g)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for the error estimate");
-	L->xg = L->g + nc, L->ug = L->xg + nc;
-	if ((st = capsule_open(&L->cap_g, L->mesh, &par->scene, par)))
+	L->xg = L->g + nc, L->ug = L->xg + nc, L->drift = L->ug + nc;
+	if ((st = bodies_open(&L->bodies_g, &L->cap_g, L->mesh, &par->scene, par)))
 		return st;
 	return shcap_stepper_set_error_sum(L->stp, L->g);
 }
@@ -268,7 +308,7 @@ static int estimate_resume(struct leg *L, size_t *n)
 	    (st = shcap_state_truncate_in(L->f, EST_TIME, *n)) ||
 	    (st = shcap_state_truncate_in(L->f, "/state", *n)))
 		return st;
-	return shcap_state_read_in(L->f, EST_TIME, L->mesh->ncoef, *n - 1, &t, L->xg, NULL, NULL);
+	return shcap_state_read_in(L->f, EST_TIME, L->nc, *n - 1, &t, L->xg, NULL, NULL);
 }
 
 /* Start: a fresh run writes the scene and state 0; a resumed one reads its last state. */
@@ -279,12 +319,14 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 	int st;
 
 	if (!resume) {
-		memcpy(L->x, mesh->x0, 3 * mesh->ncoef * sizeof *L->x);
+		memcpy(L->x, mesh->x0, 3 * L->nc * sizeof *L->x);
 		L->t = 0, L->h = 0, L->n = 1;
 		if ((st = shcap_params_write(f, par)) ||
-		    (st = shcap_state_create(f, mesh->ncoef, &par->scene)) ||
-		    (st = shcap_capsule_velocity(L->cap, 0, L->x, L->u)) ||
-		    (st = shcap_state_append(f, mesh->ncoef, 0, L->x, L->u, 0)))
+		    (st = shcap_state_create_bodies_in(f, "/state", L->nbody, mesh->ncoef,
+		                                       &par->scene, 1)) ||
+		    (L->nbody > 1 && (st = shcap_state_create_gap(f))) ||
+		    (st = leg_velocity(L, 1)) ||
+		    (st = shcap_state_append(f, L->nc, 0, L->x, L->u, 0)))
 			return st;
 		return L->g ? (st = estimate_create(L, par)) ? st : estimate_append(L) : 0;
 	}
@@ -293,11 +335,11 @@ static int start(struct leg *L, const struct shcap_run_params *par, int resume)
 	if (L->g && (st = estimate_resume(L, &L->n)))
 		return st;
 	if ((st = shcap_params_write_resumed(f, par)) ||
-	    (st = shcap_state_read(f, mesh->ncoef, L->n - 1, &L->t, L->x, L->u, &L->h)))
+	    (st = shcap_state_read(f, L->nc, L->n - 1, &L->t, L->x, L->u, &L->h)))
 		return st;
 	if (!L->g)
 		return 0;
-	for (size_t i = 0; i < 3 * mesh->ncoef; i++)
+	for (size_t i = 0; i < 3 * L->nc; i++)
 		L->g[i] = L->xg[i] - L->x[i];
 	return estimate_drift(L, 1); /* the drift at the last output, for the next interval */
 }
@@ -311,15 +353,16 @@ static int start_companion(struct leg *L, const struct shcap_run_params *par)
 	if (shcap_h5_has(L->f, L->group)) {
 		if ((st = shcap_state_realign_in(L->f, L->group, &L->n)))
 			return st;
-		return shcap_state_read_in(L->f, L->group, m->ncoef, L->n - 1, &L->t, L->x, NULL,
+		return shcap_state_read_in(L->f, L->group, L->nc, L->n - 1, &L->t, L->x, NULL,
 		                           &L->h);
 	}
-	memcpy(L->x, m->x0, 3 * m->ncoef * sizeof *L->x);
+	memcpy(L->x, m->x0, 3 * L->nc * sizeof *L->x);
 	L->t = 0, L->h = 0, L->n = 1;
-	if ((st = shcap_state_create_in(L->f, L->group, m->ncoef, &par->scene, 1)) ||
-	    (st = shcap_capsule_velocity(L->cap, 0, L->x, L->u)))
+	if ((st = shcap_state_create_bodies_in(L->f, L->group, L->nbody, m->ncoef, &par->scene,
+	                                       1)) ||
+	    (st = leg_velocity(L, 0)))
 		return st;
-	return shcap_state_append_in(L->f, L->group, m->ncoef, 0, L->x, L->u, 0);
+	return shcap_state_append_in(L->f, L->group, L->nc, 0, L->x, L->u, 0);
 }
 
 /* March from the leg's last state to t_end: outputs at k dt_out (computed, not
@@ -327,7 +370,7 @@ static int start_companion(struct leg *L, const struct shcap_run_params *par)
 static int march(struct leg *L, const struct shcap_run_params *par,
                  volatile sig_atomic_t *stop)
 {
-	size_t nc = L->mesh->ncoef;
+	size_t nc = L->nc;
 	int st = 0;
 
 	L->t_stored = L->t;
@@ -341,7 +384,7 @@ static int march(struct leg *L, const struct shcap_run_params *par,
 		if (t1 <= L->t)
 			continue;
 		if ((st = shcap_stepper_advance(L->stp, &L->t, t1, L->x, &L->h, stop)) ||
-		    (st = shcap_capsule_velocity(L->cap, L->t, L->x, L->u)) ||
+		    (st = leg_velocity(L, !strcmp(L->group, "/state"))) ||
 		    (st = shcap_state_append_in(L->f, L->group, nc, L->t, L->x, L->u, L->h)) ||
 		    (L->g && (st = estimate_append(L))))
 			break;
@@ -355,7 +398,8 @@ static int march(struct leg *L, const struct shcap_run_params *par,
  * (a companion that moved up a degree changes it). */
 static int rewrite_space_factor(shcap_h5 *f, const shcap_mesh *mesh, int pc)
 {
-	size_t n, nc = 3 * mesh->ncoef;
+	const int nbody = mesh->nbody > 1 ? mesh->nbody : 1;
+	size_t n, nc = 3 * mesh->ncoef * (size_t)nbody;
 	double *u = malloc(nc * sizeof *u), F;
 	int st;
 
@@ -366,7 +410,9 @@ static int rewrite_space_factor(shcap_h5 *f, const shcap_mesh *mesh, int pc)
 	for (size_t i = 0; i < n && !st; i++) {
 		if ((st = shcap_h5_series_read_row(f, "/state/u", i, u, nc)))
 			break;
-		F = shcap_estimate_space_factor(mesh->p, pc, u);
+		F = 0;
+		for (int b = 0; b < nbody; b++) /* the largest of the bodies' */
+			F = fmax(F, shcap_estimate_space_factor(mesh->p, pc, u + 3 * mesh->ncoef * b));
 		st = shcap_h5_series_append(f, EST_F, &F, 1);
 	}
 	free(u);
@@ -447,13 +493,20 @@ static int run_companion(shcap_h5 *f, const shcap_mesh *mesh, const struct shcap
 static void report_leg(const struct leg *L, struct shcap_run_report *report)
 {
 	report->stats = L->stp ? *shcap_stepper_stats(L->stp) : report->stats;
-	if (L->cap) {
-		report->quad_levels = shcap_capsule_quad_levels(L->cap, report->quad_degree,
-		                                                report->quad_evals);
-		snprintf(report->terms, sizeof report->terms, "%s", shcap_capsule_terms(L->cap));
-		shcap_capsule_solve_iterations(L->cap, &report->solves, &report->iterations,
-		                               &report->iterations_max);
+	for (int i = 0; L->bodies && i < L->nbody; i++) { /* the bodies' sums */
+		shcap_capsule *cap = shcap_bodies_capsule(L->bodies, i);
+		long evals[4], solves, iterations;
+		int largest;
+		report->quad_levels = shcap_capsule_quad_levels(cap, report->quad_degree, evals);
+		shcap_capsule_solve_iterations(cap, &solves, &iterations, &largest);
+		for (int l = 0; l < report->quad_levels; l++)
+			report->quad_evals[l] += evals[l];
+		report->solves += solves, report->iterations += iterations;
+		report->iterations_max = largest > report->iterations_max ? largest
+		                                                          : report->iterations_max;
 	}
+	if (L->bodies)
+		snprintf(report->terms, sizeof report->terms, "%s", shcap_bodies_terms(L->bodies));
 	report->t = L->t_stored;
 	report->outputs = L->n;
 }

@@ -30,7 +30,7 @@ struct shcap_run_report {
 	int quad_levels;     /* quadrature degrees of the capsule, and the evaluations */
 	int quad_degree[4];  /* of this invocation that used each */
 	long quad_evals[4];
-	char terms[96];      /* the terms evaluated (shcap_capsule_terms) */
+	char terms[128];     /* the terms evaluated (shcap_bodies_terms) */
 	long solves;         /* integral-equation solves (lambda != 1), GMRES iterations */
 	long iterations;     /* in all and the most in one solve; 0 for lambda = 1 */
 	int iterations_max;

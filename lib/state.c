@@ -1,5 +1,6 @@
 /* The states of a run in /state (shcap(5)): created empty, appended one by one and
  * flushed, counted, read back, checked and realigned after a kill. Interface: state.h. */
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -48,23 +49,57 @@ int shcap_state_read(shcap_h5 *f, size_t ncoef, size_t i, double *t, double *x, 
 
 int shcap_state_check(shcap_h5 *f, const char *path, size_t nt, size_t ncoef)
 {
+	return shcap_state_check_bodies(f, path, nt, 1, ncoef);
+}
+
+int shcap_state_check_bodies(shcap_h5 *f, const char *path, size_t nt, int nbody,
+                             size_t ncoef)
+{
 	size_t dims[SHCAP_H5_MAXRANK];
 	int rank, st;
 
 	if ((st = shcap_h5_shape(f, path, &rank, dims)))
 		return st;
-	if (rank != 3 || dims[0] != nt || dims[1] != 3 || dims[2] != ncoef)
+	if (rank != 3 || dims[0] != nt || dims[1] != 3 * (size_t)nbody || dims[2] != ncoef)
 		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
-		                   "%zux3x%zu", path, nt, ncoef);
+		                   "%zux%zux%zu", path, nt, 3 * (size_t)nbody, ncoef);
 	return 0;
 }
 
 int shcap_state_create_in(shcap_h5 *f, const char *g, size_t ncoef,
                           const struct shcap_scene *scene, int with_uh)
 {
+	return shcap_state_create_bodies_in(f, g, 1, ncoef, scene, with_uh);
+}
+
+int shcap_state_create_gap(shcap_h5 *f)
+{
+	size_t two = 2;
+	int st;
+
+	if ((st = shcap_h5_series_create(f, "/state/gap", 0, NULL, "a")))
+		return st;
+	return shcap_h5_series_create(f, "/state/gap_pair", 1, &two, "1");
+}
+
+int shcap_state_append_gap(shcap_h5 *f, double gap, const int pair[2])
+{
+	double ij[2] = { pair[0] + 1, pair[1] + 1 };
+	int st;
+
+	if (!isfinite(gap))
+		return shcap_error(SHCAP_ENUMERIC, "no gap to store (%g)", gap);
+	if ((st = shcap_h5_series_append(f, "/state/gap", &gap, 1)))
+		return st;
+	return shcap_h5_series_append(f, "/state/gap_pair", ij, 2);
+}
+
+int shcap_state_create_bodies_in(shcap_h5 *f, const char *g, int nbody, size_t ncoef,
+                                 const struct shcap_scene *scene, int with_uh)
+{
 	const char *tu = shcap_scene_units(scene, SHCAP_U_TIME);
 	const char *vu = shcap_scene_units(scene, SHCAP_U_VELOCITY);
-	size_t dims[2] = { 3, ncoef };
+	size_t dims[2] = { 3 * (size_t)nbody, ncoef };
 	char p[SHCAP_STATE_PATHMAX];
 	int st;
 
@@ -104,24 +139,26 @@ int shcap_state_append(shcap_h5 *f, size_t ncoef, double t, const double *x,
 	return shcap_state_append_in(f, "/state", ncoef, t, x, u, h);
 }
 
-/* The series G/x, G/u, G/h that exist, in has[3]. */
-static const char *const state_series[] = { "x", "u", "h" };
+/* The series G/x, G/u, G/h and, for several bodies, G/gap and G/gap_pair, that exist,
+ * in has[NSERIES]. */
+enum { NSERIES = 5 };
+static const char *const state_series[NSERIES] = { "x", "u", "h", "gap", "gap_pair" };
 
-static void series_present(shcap_h5 *f, const char *g, int has[3])
+static void series_present(shcap_h5 *f, const char *g, int has[NSERIES])
 {
 	char p[SHCAP_STATE_PATHMAX];
 
-	for (int i = 0; i < 3; i++)
+	for (int i = 0; i < NSERIES; i++)
 		has[i] = shcap_h5_has(f, series(p, sizeof p, g, state_series[i]));
 }
 
 int shcap_state_truncate_in(shcap_h5 *f, const char *g, size_t n)
 {
 	char p[SHCAP_STATE_PATHMAX];
-	int has[3], st = 0;
+	int has[NSERIES], st = 0;
 
 	series_present(f, g, has);
-	for (int i = 0; i < 3 && !st; i++)
+	for (int i = 0; i < NSERIES && !st; i++)
 		if (has[i])
 			st = shcap_h5_series_truncate(f, series(p, sizeof p, g, state_series[i]), n);
 	return st ? st : shcap_h5_series_truncate(f, series(p, sizeof p, g, "t"), n);
@@ -132,10 +169,10 @@ int shcap_state_truncate_in(shcap_h5 *f, const char *g, size_t n)
 int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n)
 {
 	char p[SHCAP_STATE_PATHMAX];
-	int st = shcap_state_count_in(f, g, n), has[3];
+	int st = shcap_state_count_in(f, g, n), has[NSERIES];
 
 	series_present(f, g, has);
-	for (int i = 0; i < 3 && !st; i++) {
+	for (int i = 0; i < NSERIES && !st; i++) {
 		size_t len;
 		if (has[i] && !(st = shcap_h5_series_length(f, series(p, sizeof p, g, state_series[i]),
 		                                              &len)) && len < *n)

@@ -43,6 +43,19 @@ int shcap_state_count_in(shcap_h5 *f, const char *g, size_t *n);
 int shcap_state_read_in(shcap_h5 *f, const char *g, size_t ncoef, size_t i, double *t,
                         double *x, double *u, double *h);
 int shcap_state_realign_in(shcap_h5 *f, const char *g, size_t *n);
+/* Several bodies (shcap(5)): /state/x and /state/u of nbody bodies hold rows of
+ * [3 nbody][ncoef], body after body; _append_in and _read_in take ncoef = nbody times the
+ * coefficients of a component (a row of 3 nbody ncoef doubles). */
+int shcap_state_create_bodies_in(shcap_h5 *f, const char *g, int nbody, size_t ncoef,
+                                 const struct shcap_scene *scene, int with_uh);
+int shcap_state_check_bodies(shcap_h5 *f, const char *path, size_t nt, int nbody,
+                             size_t ncoef);
+/* For several bodies, /state/gap [nt] (a), the smallest gap between two surfaces at each
+ * output, and /state/gap_pair [nt][2], the two bodies (numbered from 1): created with
+ * the state, appended before each state (its /state/t last), cut with it. */
+int shcap_state_create_gap(shcap_h5 *f);
+int shcap_state_append_gap(shcap_h5 *f, double gap, const int pair[2]);
+
 /* Cut every series of group g to its first n states. */
 int shcap_state_truncate_in(shcap_h5 *f, const char *g, size_t n);
 

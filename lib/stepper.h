@@ -11,6 +11,7 @@
 
 #include <signal.h>
 
+#include "bodies.h"
 #include "capsule.h"
 
 enum shcap_method {
@@ -64,6 +65,14 @@ shcap_stepper *shcap_stepper_alloc(shcap_capsule *cap, int method, double tol,
 shcap_stepper *shcap_stepper_alloc_file(shcap_capsule *cap, int method, double tol,
                                         const struct shcap_stepper_limits *limits,
                                         const char *op_path);
+/* The same for a set of bodies (bodies.h; not owned): the state is the set's, the step
+ * error controlled over all of it; the implicit methods take each body's linearised
+ * operator (one for all bodies whose references are translates), the interactions
+ * explicit; the volume of every body watched. For one body the same steps, bit for bit,
+ * as the capsule's own. */
+shcap_stepper *shcap_stepper_alloc_bodies(shcap_bodies *b, int method, double tol,
+                                          const struct shcap_stepper_limits *limits,
+                                          const char *op_path);
 void shcap_stepper_free(shcap_stepper *st);
 
 /* Integrate x (3 x (p+1)^2 coefficients) from *t to exactly t1, starting with step *h
@@ -78,6 +87,9 @@ int shcap_stepper_advance(shcap_stepper *st, double *t, double t1, double *x, do
 /* Volume against which drift is measured (default: that of the first state advanced);
  * a resumed run passes the volume of the run's initial state. */
 void shcap_stepper_set_volume0(shcap_stepper *st, double volume0);
+/* The same for every body of the set (nbody volumes); the stats report the volume and
+ * initial volume of the body that drifted most. */
+void shcap_stepper_set_volumes0(shcap_stepper *st, const double *volume0);
 
 const struct shcap_stepper_stats *shcap_stepper_stats(const shcap_stepper *st);
 /* Optional: add the error estimate of every accepted step (the difference of the

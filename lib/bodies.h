@@ -1,0 +1,64 @@
+/* The set of bodies of a scene and their interactions (issue 20): N capsules or drops
+ * (capsule.h) above the wall, each with its own reference and state, and the term of
+ * every body in every other's velocity,
+ *     u_i(x0) = u_i,self(x0) + sum_{j != i} 1/(8 pi Ca) int_{S_j} G(x0, X) f_j dS_j,
+ * G Blake's tensor with a wall, each pair term resolved at every distance (pairs.h). The
+ * state of the set is the bodies' states one after another, 3 (p+1)^2 coefficients each.
+ * One body is the capsule itself: every call goes straight to it, nothing else is
+ * allocated or evaluated, and its results are the capsule's bit for bit.
+ * Not yet with a viscosity contrast (lambda != 1) for N > 1: the double layers of the
+ * other bodies would enter each body's integral equation (refused at _alloc). */
+#ifndef SHCAP_BODIES_H
+#define SHCAP_BODIES_H
+
+#include <stddef.h>
+
+#include "capsule.h"
+
+typedef struct shcap_bodies shcap_bodies;
+
+/* nbody bodies of degree p and fine degree q in one scene, ref the references
+ * (nbody x 3 (p+1)^2, body after body). NULL with shcap_errmsg() on failure. */
+shcap_bodies *shcap_bodies_alloc(int nbody, int p, int q, const double *ref,
+                                 const struct shcap_scene *scene);
+/* The one body cap as a set (cap not owned: freed by its owner after the set). */
+shcap_bodies *shcap_bodies_wrap(shcap_capsule *cap);
+void shcap_bodies_free(shcap_bodies *b);
+
+int shcap_bodies_count(const shcap_bodies *b);
+shcap_capsule *shcap_bodies_capsule(const shcap_bodies *b, int i);
+/* Doubles in the state of the set: nbody 3 (p+1)^2. */
+size_t shcap_bodies_size(const shcap_bodies *b);
+
+/* The single layer's quadrature tolerance of every body (shcap_capsule_set_quad_tol)
+ * and the relative accuracy of the pair terms (0: SHCAP_BODIES_PAIR_TOL). */
+#define SHCAP_BODIES_PAIR_TOL 1e-6
+int shcap_bodies_set_quad_tol(shcap_bodies *b, double tol);
+/* The smallest gap between two surfaces below which an evaluation or a step stops
+ * (SHCAP_EUNSTABLE, "contact"): 0 < gap_min (units a). Default SHCAP_BODIES_GAP_MIN. */
+#define SHCAP_BODIES_GAP_MIN 1e-3
+int shcap_bodies_set_gap_min(shcap_bodies *b, double gap_min);
+
+/* The fluid velocity of every body (x, u: the set's state), as shcap_capsule_velocity;
+ * and the motion of the parameterisations, as shcap_capsule_motion. SHCAP_EUNSTABLE when
+ * two surfaces come closer than the contact gap. */
+int shcap_bodies_velocity(shcap_bodies *b, double t, const double *x, double *u);
+int shcap_bodies_motion(shcap_bodies *b, double t, const double *x, double *v);
+
+/* Evaluations of the set so far (calls of _velocity and _motion; for one body the
+ * capsule's). */
+long shcap_bodies_evals(const shcap_bodies *b);
+
+/* The smallest surface gap of the last evaluation between any two bodies, and the pair
+ * (0-based, i < j); INFINITY and -1, -1 for one body or before any evaluation. The gap is
+ * a target node's distance to the other surface (pairs.h): accurate to its nearest point
+ * within two node spacings, over the nodes of the degree p + 1 grid. */
+double shcap_bodies_gap(const shcap_bodies *b, int pair[2]);
+
+/* The targets of the pair terms so far by rule (shcap_pairs_counts); 0 for one body. */
+void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[4]);
+
+/* The terms evaluated: the capsules', and "pair-interaction" for N > 1. */
+const char *shcap_bodies_terms(const shcap_bodies *b);
+
+#endif

@@ -1,0 +1,306 @@
+/* The term of one body at another's nodes: plain sums on an upsampled source far away,
+ * the near-singular rule close by, chosen per target by its distance (pairs.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "kernelsum.h"
+#include "nearsing.h"
+#include "pairs.h"
+#include "sht.h"
+#include "status.h"
+
+enum { PLAIN = 3, NEAR = PLAIN };       /* plain rules 0..2, then the near-singular one */
+
+/* A plain rule: the source's surface and load on the grid of degree deg, point-major. */
+struct plain {
+	int deg, built;         /* built for the bound source */
+	shcap_sht *sht;         /* allocated on first use */
+	double *y, *force;      /* 3 n each: positions, g dOmega at the nodes */
+	double *cx, *cg;        /* ncoef(deg): a component resized */
+	double *grid;           /* npoints(deg) */
+};
+
+struct shcap_pairs {
+	int p, q, wall;
+	double tol;
+	struct plain rule[PLAIN];
+	shcap_nearsing *ns;     /* allocated on first near target */
+	int ns_bound;
+	/* the bound source */
+	const double *x_coef;
+	struct shcap_capsule_load load;
+	double centre[3], radius, spacing;
+	/* per call: each target's rule, gathered targets and their velocities */
+	size_t cap;
+	int *which;
+	double *xt, *ut;
+	long counts[SHCAP_PAIRS_RULES];
+};
+
+shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol)
+{
+	shcap_pairs *pp;
+
+	if (p < 1 || q < p + 1 || 4 * q > SHCAP_SHT_PMAX || q > 128 || !(tol > 0 && tol < 1)) {
+		shcap_error(SHCAP_EINVAL, "pair term: degree %d, fine degree %d or tolerance %g "
+		            "out of range", p, q, tol);
+		return NULL;
+	}
+	if (!(pp = calloc(1, sizeof *pp))) {
+		shcap_error(SHCAP_ENOMEM, "no memory for the pair term");
+		return NULL;
+	}
+	pp->p = p, pp->q = q, pp->wall = wall, pp->tol = tol;
+	for (int l = 0; l < PLAIN; l++)
+		pp->rule[l].deg = q << l; /* q, 2q, 4q */
+	return pp;
+}
+
+static void plain_free(struct plain *r)
+{
+	shcap_sht_free(r->sht);
+	free(r->y);
+}
+
+void shcap_pairs_free(shcap_pairs *pp)
+{
+	if (!pp)
+		return;
+	for (int l = 0; l < PLAIN; l++)
+		plain_free(&pp->rule[l]);
+	shcap_nearsing_free(pp->ns);
+	free(pp->which);
+	free(pp->xt);
+	free(pp);
+}
+
+int shcap_pairs_set_tol(shcap_pairs *pp, double tol)
+{
+	if (!(tol > 0 && tol < 1))
+		return shcap_error(SHCAP_EINVAL, "pair term tolerance %g outside (0, 1)", tol);
+	pp->tol = tol;
+	return 0;
+}
+
+int shcap_pairs_rule_degree(const shcap_pairs *pp, int l)
+{
+	return l >= 0 && l < PLAIN ? pp->rule[l].deg : 0;
+}
+
+void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES])
+{
+	memcpy(counts, pp->counts, sizeof pp->counts);
+}
+
+int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
+                     const struct shcap_capsule_load *load)
+{
+	const size_t nq = load->nq, ncp = shcap_sht_ncoef(pp->p);
+	const double *X = load->x;
+
+	if (load->q != pp->q)
+		return shcap_error(SHCAP_EINVAL, "pair term: load of degree %d, expected %d",
+		                   load->q, pp->q);
+	pp->x_coef = x_coef, pp->load = *load, pp->ns_bound = 0;
+	for (int l = 0; l < PLAIN; l++)
+		pp->rule[l].built = 0;
+	for (int k = 0; k < 3; k++)
+		pp->centre[k] = x_coef[k * ncp] * 0.5 / sqrt(M_PI); /* Y_00 = 1/(2 sqrt(pi)) */
+	pp->radius = 0;
+	for (size_t i = 0; i < nq; i++) {
+		double d2 = 0;
+		for (int k = 0; k < 3; k++)
+			d2 += (X[k * nq + i] - pp->centre[k]) * (X[k * nq + i] - pp->centre[k]);
+		pp->radius = fmax(pp->radius, sqrt(d2));
+	}
+	/* the widest gap between neighbouring nodes: pi R / (q + 1) along a meridian */
+	pp->spacing = M_PI * pp->radius / (pp->q + 1);
+	return 0;
+}
+
+/* Rule l's source arrays for the bound body: the surface (degree p) and the load
+ * (degree q) resized to degree deg and put on its grid, g times the area weight. */
+static int plain_build(shcap_pairs *pp, struct plain *r)
+{
+	const int d = r->deg;
+	const size_t ncd = shcap_sht_ncoef(d), ncp = shcap_sht_ncoef(pp->p);
+	const size_t ncq = shcap_sht_ncoef(pp->q);
+	size_t n;
+	int nlon;
+
+	if (!r->sht) {
+		if (!(r->sht = shcap_sht_alloc(d)))
+			return SHCAP_ENOMEM;
+		n = shcap_sht_npoints(r->sht);
+		if (!(r->y = malloc((6 * n + 2 * ncd + n) * sizeof *r->y)))
+			return shcap_error(SHCAP_ENOMEM, "no memory for the pair term's degree %d", d);
+		r->force = r->y + 3 * n, r->cx = r->force + 3 * n, r->cg = r->cx + ncd;
+		r->grid = r->cg + ncd;
+	}
+	n = shcap_sht_npoints(r->sht), nlon = shcap_sht_nlon(r->sht);
+	for (int k = 0; k < 3; k++) {
+		shcap_sht_resize(pp->p, pp->x_coef + k * ncp, d, r->cx);
+		shcap_sht_synthesise(r->sht, r->cx, r->grid);
+		for (size_t i = 0; i < n; i++)
+			r->y[3 * i + k] = r->grid[i];
+		shcap_sht_resize(pp->q, pp->load.g_coef + k * ncq, d, r->cg);
+		shcap_sht_synthesise(r->sht, r->cg, r->grid);
+		for (size_t i = 0; i < n; i++)
+			r->force[3 * i + k] = r->grid[i] * shcap_sht_area_weight(r->sht, (int)(i / nlon));
+	}
+	r->built = 1;
+	return 0;
+}
+
+static int grow(shcap_pairs *pp, size_t m)
+{
+	if (m <= pp->cap)
+		return 0;
+	free(pp->which);
+	free(pp->xt);
+	pp->which = malloc(m * sizeof *pp->which);
+	pp->xt = malloc(6 * m * sizeof *pp->xt);
+	if (!pp->which || !pp->xt) {
+		pp->cap = 0;
+		return shcap_error(SHCAP_ENOMEM, "no memory for the pair term's targets");
+	}
+	pp->ut = pp->xt + 3 * m, pp->cap = m;
+	return 0;
+}
+
+static int bind_near(shcap_pairs *pp)
+{
+	if (!pp->ns && !(pp->ns = shcap_nearsing_alloc(pp->p, pp->q, 0, 0)))
+		return SHCAP_ENOMEM;
+	if (!pp->ns_bound) {
+		int s = shcap_nearsing_bind(pp->ns, pp->x_coef, pp->load.g_coef, NULL, NULL);
+		if (s)
+			return s;
+		pp->ns_bound = 1;
+	}
+	return 0;
+}
+
+/* The signed distance of x0 to the source: the nearest fine-grid node's, refined to the
+ * nearest surface point within two node spacings, negative inside (by the nearest node's
+ * outward normal); far off, a lower bound from the bounding sphere. */
+static int distance(shcap_pairs *pp, const double x0[3], double *dist)
+{
+	const size_t nq = pp->load.nq;
+	const double *X = pp->load.x, *n = pp->load.normal;
+	double lb, best = INFINITY, side = 0, s[3];
+	size_t near = 0;
+
+	lb = sqrt((x0[0] - pp->centre[0]) * (x0[0] - pp->centre[0]) +
+	          (x0[1] - pp->centre[1]) * (x0[1] - pp->centre[1]) +
+	          (x0[2] - pp->centre[2]) * (x0[2] - pp->centre[2])) - pp->radius;
+	if (lb > pp->radius) { /* far: the bound is within a factor 2 of the distance */
+		*dist = lb;
+		return 0;
+	}
+	for (size_t i = 0; i < nq; i++) {
+		double dx = x0[0] - X[i], dy = x0[1] - X[nq + i], dz = x0[2] - X[2 * nq + i];
+		double d2 = dx * dx + dy * dy + dz * dz;
+		if (d2 < best)
+			best = d2, near = i;
+	}
+	for (int k = 0; k < 3; k++)
+		side += (x0[k] - X[k * nq + near]) * n[k * nq + near];
+	best = sqrt(best);
+	if (best < 2 * pp->spacing) {
+		int st = bind_near(pp);
+		if (!st)
+			st = shcap_nearsing_nearest(pp->ns, x0, &best, s);
+		if (st)
+			return st;
+	} else {
+		best -= 0.5 * pp->spacing; /* the surface may pass between the nodes */
+	}
+	*dist = side < 0 ? -best : best;
+	return 0;
+}
+
+/* The rule of each target (PLAIN: near-singular), and the smallest distance. */
+static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
+{
+	double dmin = INFINITY;
+
+	for (size_t t = 0; t < m; t++) {
+		double d;
+		int s = distance(pp, x0 + 3 * t, &d), need, l = 0;
+		if (s)
+			return s;
+		dmin = fmin(dmin, d);
+		if (!(d > 0)) {
+			*gap = dmin;
+			return shcap_error(SHCAP_EUNSTABLE, "a target %.3g a inside the source body",
+			                   -d);
+		}
+		need = shcap_kernelsum_degree(d, pp->radius, pp->tol, pp->rule[0].deg);
+		while (l < PLAIN && pp->rule[l].deg < need)
+			l++;
+		pp->which[t] = l;
+	}
+	*gap = dmin;
+	return 0;
+}
+
+/* The targets of rule l into xt, their velocities into ut, added to u times scale. */
+static int sum_rule(shcap_pairs *pp, int l, size_t m, const double *x0, double scale,
+                    double *u)
+{
+	size_t k = 0;
+	int s;
+
+	for (size_t t = 0; t < m; t++)
+		if (pp->which[t] == l)
+			memcpy(pp->xt + 3 * k++, x0 + 3 * t, 3 * sizeof *x0);
+	if (!k)
+		return 0;
+	pp->counts[l] += (long)k;
+	if (l == NEAR) {
+		if ((s = bind_near(pp)) ||
+		    (s = shcap_nearsing_velocity(pp->ns, k, pp->xt, pp->wall, pp->ut)))
+			return s;
+	} else {
+		struct plain *r = &pp->rule[l];
+		struct shcap_kernelsum_sources src = { 0 };
+		if (!r->built && (s = plain_build(pp, r)))
+			return s;
+		src.n = shcap_sht_npoints(r->sht), src.y = r->y, src.force = r->force;
+		s = shcap_kernelsum_velocity(&src, k, pp->xt, pp->wall ? SHCAP_KERNELSUM_WALL : 0,
+		                             pp->tol, pp->ut);
+		if (s)
+			return s;
+	}
+	k = 0;
+	for (size_t t = 0; t < m; t++)
+		if (pp->which[t] == l) {
+			for (int c = 0; c < 3; c++)
+				u[3 * t + c] += scale * pp->ut[3 * k + c];
+			k++;
+		}
+	return 0;
+}
+
+int shcap_pairs_add(shcap_pairs *pp, size_t m, const double *x0, double scale, double *u,
+                    double *gap)
+{
+	double g = INFINITY;
+	int s;
+
+	if (!pp->x_coef)
+		return shcap_error(SHCAP_EINVAL, "pair term: no source bound");
+	if ((s = grow(pp, m)) || (s = classify(pp, m, x0, &g))) {
+		if (gap && s == SHCAP_EUNSTABLE)
+			*gap = g;
+		return s;
+	}
+	if (gap)
+		*gap = g;
+	for (int l = 0; l <= NEAR; l++)
+		if ((s = sum_rule(pp, l, m, x0, scale, u)))
+			return s;
+	return 0;
+}

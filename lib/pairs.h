@@ -1,0 +1,51 @@
+/* The term of one body in the velocity of another (issue 20): the single layer of a
+ * source body's load, with Blake's images when there is a wall, at the nodes of a target
+ * body, to a relative accuracy tol at every distance down to contact.
+ *
+ * How (pairs.c): each target's distance d to the source surface picks its rule. Far
+ * targets take the plain quadrature of the kernel sum (kernelsum.h) on the source grid
+ * of the lowest of a few degrees (q, 2q, 4q: the load and the surface upsampled) at
+ * which shcap_kernelsum_degree(d, R, tol) says the sum is accurate; targets closer than
+ * the top degree reaches take the near-singular rule (nearsing.h), a graded polar
+ * quadrature about their nearest surface point. The distance is the nearest fine-grid
+ * node's less half the node spacing, refined to the nearest point by Gauss-Newton
+ * (shcap_nearsing_nearest) within two spacings, signed by the nearest node's normal: a
+ * target inside the source is an overlap, reported, not integrated.
+ * Normalisation: u += scale * int G(x0, X) g dOmega (green.h, no 1/(8 pi)): the caller
+ * passes scale = 1/(8 pi Ca). */
+#ifndef SHCAP_PAIRS_H
+#define SHCAP_PAIRS_H
+
+#include <stddef.h>
+
+#include "capsule.h"
+
+typedef struct shcap_pairs shcap_pairs;
+
+/* For sources of degree p with loads of fine degree q, with or without the wall, to the
+ * relative accuracy tol (0 < tol < 1). NULL with shcap_errmsg() on failure. */
+shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol);
+void shcap_pairs_free(shcap_pairs *pp);
+int shcap_pairs_set_tol(shcap_pairs *pp, double tol);
+
+/* The source for the later _add calls: x_coef (3 (p+1)^2) its surface, load its last
+ * load (shcap_capsule_last_load, the same surface), both read, not copied, until the
+ * next bind. */
+int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
+                     const struct shcap_capsule_load *load);
+
+/* u[3m] += scale times the source's velocity at the m targets x0[3m] (point after
+ * point); *gap (may be NULL) the smallest signed distance of a target to the source
+ * surface, accurate (to the nearest point) where it is below two node spacings.
+ * Returns 0; SHCAP_EUNSTABLE when a target lies on or inside the source (u untouched);
+ * SHCAP_ENOMEM, SHCAP_EINVAL (unbound, a target below the wall) or SHCAP_ENUMERIC. */
+int shcap_pairs_add(shcap_pairs *pp, size_t m, const double *x0, double scale, double *u,
+                    double *gap);
+
+/* Targets so far by rule: [0..2] the plain sums of degree q, 2q, 4q, [3] near-singular. */
+#define SHCAP_PAIRS_RULES 4
+void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES]);
+/* The degree of plain rule l (0..2). */
+int shcap_pairs_rule_degree(const shcap_pairs *pp, int l);
+
+#endif
