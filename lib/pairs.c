@@ -24,6 +24,7 @@ struct plain {
 struct shcap_pairs {
 	int p, q, wall;
 	double tol;
+	int forced;             /* shcap_pairs_set_rule: -1 automatic */
 	struct plain rule[PLAIN];
 	shcap_nearsing *ns;     /* allocated on first near target */
 	int ns_bound;
@@ -51,7 +52,7 @@ shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol)
 		shcap_error(SHCAP_ENOMEM, "no memory for the pair term");
 		return NULL;
 	}
-	pp->p = p, pp->q = q, pp->wall = wall, pp->tol = tol;
+	pp->p = p, pp->q = q, pp->wall = wall, pp->tol = tol, pp->forced = -1;
 	for (int l = 0; l < PLAIN; l++)
 		pp->rule[l].deg = q << l; /* q, 2q, 4q */
 	return pp;
@@ -80,6 +81,14 @@ int shcap_pairs_set_tol(shcap_pairs *pp, double tol)
 	if (!(tol > 0 && tol < 1))
 		return shcap_error(SHCAP_EINVAL, "pair term tolerance %g outside (0, 1)", tol);
 	pp->tol = tol;
+	return 0;
+}
+
+int shcap_pairs_set_rule(shcap_pairs *pp, int l)
+{
+	if (l < -1 || l > NEAR)
+		return shcap_error(SHCAP_EINVAL, "pair term: no rule %d", l);
+	pp->forced = l;
 	return 0;
 }
 
@@ -240,7 +249,7 @@ static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
 		need = shcap_kernelsum_degree(d, pp->radius, pp->tol, pp->rule[0].deg);
 		while (l < PLAIN && pp->rule[l].deg < need)
 			l++;
-		pp->which[t] = l;
+		pp->which[t] = pp->forced >= 0 ? pp->forced : l;
 	}
 	*gap = dmin;
 	return 0;

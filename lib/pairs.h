@@ -42,6 +42,10 @@ int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
 int shcap_pairs_add(shcap_pairs *pp, size_t m, const double *x0, double scale, double *u,
                     double *gap);
 
+/* Put every later target on rule l (0..2 the plain sums, 3 the near-singular rule), or
+ * back on the automatic choice (-1): for tests and benchmarks. SHCAP_EINVAL otherwise. */
+int shcap_pairs_set_rule(shcap_pairs *pp, int l);
+
 /* Targets so far by rule: [0..2] the plain sums of degree q, 2q, 4q, [3] near-singular. */
 #define SHCAP_PAIRS_RULES 4
 void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES]);

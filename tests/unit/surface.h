@@ -171,4 +171,27 @@ TAP_UNUSED static double maxdiff(const double *a, const double *b, size_t n)
 	return m;
 }
 
+/* Coefficients (3 x (p+1)^2) of the ellipsoid of semi-axes ax along x, y, z about c,
+ * labelled as the unit sphere, by analysis on the degree-p grid. */
+TAP_UNUSED static double *ellipsoid_coef(int p, const double ax[3], const double c[3])
+{
+	shcap_sht *s = shcap_sht_alloc(p);
+	const size_t n = shcap_sht_npoints(s), nc = shcap_sht_ncoef(p);
+	const int nlon = shcap_sht_nlon(s);
+	const double *ct = shcap_sht_cos_theta(s), *st = shcap_sht_sin_theta(s);
+	double *g = malloc(3 * n * sizeof *g), *x = malloc(3 * nc * sizeof *x);
+
+	for (size_t i = 0; i < n; i++) {
+		double f = shcap_sht_phi(s, (int)(i % nlon)), sj = st[i / nlon], cj = ct[i / nlon];
+		g[i] = c[0] + ax[0] * sj * cos(f);
+		g[n + i] = c[1] + ax[1] * sj * sin(f);
+		g[2 * n + i] = c[2] + ax[2] * cj;
+	}
+	for (int k = 0; k < 3; k++)
+		shcap_sht_analyse(s, g + k * n, x + k * nc);
+	shcap_sht_free(s);
+	free(g);
+	return x;
+}
+
 #endif
