@@ -30,7 +30,7 @@ static const char usage[] =
 	"                  [--t-end T | --periods N] [--dt-out DT] [--tol TOL]\n"
 	"                  [--method NAME] [--quad-tol E] [--threads N]\n"
 	"                  [--max-volume-drift E] [--max-top-energy E] [--estimate]\n"
-	"                  [--operator FILE] [--resume]\n"
+	"                  [--operator FILE] [--contact-gap G] [--resume]\n"
 	"                  [-o file] [file]\n";
 
 static const char help[] =
@@ -74,6 +74,8 @@ static const char help[] =
 	"                           that is not a sphere: read from FILE when it holds this\n"
 	"                           mesh's and scene's (any Ca), else measured and written\n"
 	"                           there; a file of another mesh or scene is refused\n"
+	"      --contact-gap=G      several bodies: stop (exit 3) when two surfaces come\n"
+	"                           closer than G, units a (default 1e-3)\n"
 	"      --resume             continue the unfinished run in FILE.partial (needs -o)\n"
 	"  -o, --output=FILE        write FILE (default -, standard output)\n"
 	"  -q, --quiet              no progress display\n"
@@ -84,7 +86,7 @@ enum {
 	OPT_CA = 256, OPT_OMEGA, OPT_FLOW, OPT_NO_WALL, OPT_LAW, OPT_SKALAK_C, OPT_LAMBDA,
 	OPT_T_END, OPT_PERIODS, OPT_DT_OUT, OPT_TOL, OPT_METHOD, OPT_THREADS, OPT_RESUME,
 	OPT_DRIFT, OPT_TOP, OPT_QUAD_TOL, OPT_BENDING, OPT_C0, OPT_ESTIMATE, OPT_OPERATOR,
-	OPT_GRAVITY
+	OPT_GRAVITY, OPT_CONTACT_GAP
 };
 
 static const struct option longopts[] = {
@@ -109,6 +111,7 @@ static const struct option longopts[] = {
 	{ "max-top-energy", required_argument, NULL, OPT_TOP },
 	{ "estimate", no_argument, NULL, OPT_ESTIMATE },
 	{ "operator", required_argument, NULL, OPT_OPERATOR },
+	{ "contact-gap", required_argument, NULL, OPT_CONTACT_GAP },
 	{ "resume", no_argument, NULL, OPT_RESUME },
 	{ "output", required_argument, NULL, 'o' },
 	{ "quiet", no_argument, NULL, 'q' },
@@ -242,6 +245,7 @@ static void parse(int argc, char **argv, struct options *o)
 		case OPT_DT_OUT: scene_number("dt_out", &p->dt_out); break;
 		case OPT_TOL: scene_number("tol", &p->tol); break;
 		case OPT_QUAD_TOL: scene_number("quad_tol", &p->quad_tol); break;
+		case OPT_CONTACT_GAP: scene_number("contact_gap", &p->contact_gap); break;
 		case OPT_THREADS: tool_parse_int("--threads", optarg, 1, 1024, &o->threads); break;
 		case OPT_DRIFT: scene_number("max_volume_drift", &p->limits.max_volume_drift); break;
 		case OPT_TOP: scene_number("max_top_energy", &p->limits.max_top_energy); break;

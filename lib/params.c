@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bodies.h"
 #include "capsule.h"
 #include "membrane.h"
 #include "params.h"
@@ -50,6 +51,9 @@ static const struct row rows[] = {
 	/* files of shcap 0.1.0 before the quadrature rungs integrated at the fine degree */
 	{ { "quad_tol", "--quad-tol", "1", 0, 0.1, 0 }, REAL, AT(quad_tol), 0 },
 	{ { "method", "--method", NULL, 0, 0, REQUIRED }, METHOD, AT(method), 0 },
+	/* files before several bodies had one: the default contact gap */
+	{ { "contact_gap", "--contact-gap", "a", 1e-6, 0.5, SHCAP_BODIES_GAP_MIN }, REAL,
+	  AT(contact_gap), 0 },
 	{ { "max_volume_drift", "--max-volume-drift", "1", 1e-14, 1, REQUIRED }, REAL,
 	  AT(limits.max_volume_drift), 1 },
 	{ { "max_top_energy", "--max-top-energy", "1", 1e-16, 1, REQUIRED }, REAL,
@@ -89,6 +93,7 @@ void shcap_params_defaults(struct shcap_run_params *par)
 	par->scene.lambda = 1;
 	par->tol = 1e-5;
 	par->quad_tol = SHCAP_CAPSULE_QUAD_TOL;
+	par->contact_gap = SHCAP_BODIES_GAP_MIN;
 	par->method = SHCAP_METHOD_IMEX4;
 	par->limits = (struct shcap_stepper_limits){ 1e-2, 1e-3, 1e-9 };
 }

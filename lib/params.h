@@ -21,6 +21,8 @@ struct shcap_run_params {
 	double dt_out;      /* output interval; the last output is at t_end */
 	double tol;         /* per-step absolute error bound (units a) */
 	double quad_tol;    /* quadrature tolerance of the single layer (capsule.h) */
+	double contact_gap; /* several bodies: the gap between two surfaces that stops the
+	                       run (bodies.h; units a) */
 	int method;         /* enum shcap_method */
 	struct shcap_stepper_limits limits;
 	const char *operator_path; /* shcap-step --operator: the dense operator's file

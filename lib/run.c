@@ -104,6 +104,18 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 		    (st = shcap_h5_set_double(f, g, "estimate_seconds", r->estimate_seconds, "s")))
 			return st;
 	}
+	/* several bodies: the pair terms' targets by rule, the smallest gap stored */
+	if (r->bodies > 1) {
+		char rules[160];
+		snprintf(rules, sizeof rules, "plain q: %ld, plain 2q: %ld, plain 4q: %ld, "
+		         "near-singular: %ld", r->pair_targets[0], r->pair_targets[1],
+		         r->pair_targets[2], r->pair_targets[3]);
+		if ((st = shcap_h5_set_int(f, g, "bodies", r->bodies, NULL)) ||
+		    (st = shcap_h5_set_string(f, g, "pair_targets", rules)) ||
+		    (isfinite(r->gap_min) &&
+		     (st = shcap_h5_set_double(f, g, "gap_min", r->gap_min, "a"))))
+			return st;
+	}
 	/* the viscosity contrast's integral equation (lambda != 1 only) */
 	if (r->solves && ((st = shcap_h5_set_int(f, g, "solves", r->solves, NULL)) ||
 	                  (st = shcap_h5_set_int(f, g, "iterations", r->iterations, NULL)) ||
@@ -131,6 +143,7 @@ struct leg {
 	shcap_capsule *cap_g; /* the velocity of x + g (its own: a contrast's GMRES history) */
 	shcap_bodies *bodies_g;
 	double *ug, *drift, t_drift; /* u(x + g), each body's translation change at t_drift */
+	double gap_min;      /* several bodies: the smallest gap stored */
 };
 
 static void leg_free(struct leg *L)
@@ -157,7 +170,8 @@ static int bodies_open(shcap_bodies **b, shcap_capsule **cap, const shcap_mesh *
 		*b = shcap_bodies_alloc(n, m->p, m->q, m->ref, scene);
 	if (!*b)
 		return SHCAP_EINVAL;
-	if ((st = shcap_bodies_set_quad_tol(*b, par->quad_tol)))
+	if ((st = shcap_bodies_set_quad_tol(*b, par->quad_tol)) ||
+	    (n > 1 && (st = shcap_bodies_set_gap_min(*b, par->contact_gap))))
 		return st;
 	for (int i = 0; i < n && !st; i++)
 		st = shcap_capsule_set_solve_tol(shcap_bodies_capsule(*b, i),
@@ -175,7 +189,7 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
 	int st;
 
 	memset(L, 0, sizeof *L);
-	L->f = f, L->group = group, L->mesh = m;
+	L->f = f, L->group = group, L->mesh = m, L->gap_min = INFINITY;
 	L->nbody = m->nbody > 1 ? m->nbody : 1;
 	L->nc = nc = m->ncoef * (size_t)L->nbody;
 	if (!(L->x = malloc((6 * nc + (size_t)L->nbody) * sizeof *L->x)))
@@ -203,6 +217,7 @@ static int leg_velocity(struct leg *L, int with_gap)
 	if (st || L->nbody == 1 || !with_gap)
 		return st;
 	gap = shcap_bodies_gap(L->bodies, pair);
+	L->gap_min = fmin(L->gap_min, gap);
 	return shcap_state_append_gap(L->f, gap, pair);
 }
 
@@ -507,6 +522,10 @@ static void report_leg(const struct leg *L, struct shcap_run_report *report)
 	}
 	if (L->bodies)
 		snprintf(report->terms, sizeof report->terms, "%s", shcap_bodies_terms(L->bodies));
+	if (L->bodies && L->nbody > 1) {
+		report->bodies = L->nbody, report->gap_min = L->gap_min;
+		shcap_bodies_pair_counts(L->bodies, report->pair_targets);
+	}
 	report->t = L->t_stored;
 	report->outputs = L->n;
 }

@@ -116,6 +116,9 @@ static int measure_operator(shcap_stepper *st, const char *op_path)
 				st->ops[i] = st->ops[k];
 		if (st->ops[i])
 			continue;
+		if (i > 0 && op_path)
+			return shcap_error(SHCAP_EINVAL, "%s: an operator file holds one reference "
+			                   "shape, and body %d's differs from body 1's", op_path, i + 1);
 		st->ops[i] = shcap_sphereop_alloc_file(st->p, shcap_capsule_fine_degree(cap),
 		                                       shcap_capsule_reference(cap),
 		                                       shcap_capsule_scene(cap), op_path,
