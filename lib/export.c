@@ -339,22 +339,6 @@ void shcap_export_input_free(struct shcap_export_input *in)
 	in->mesh = NULL;
 }
 
-/* Dataset path holds nt states of nbody bodies: [nt][3][ncoef] for one (lib/state's
- * check and message), [nt][3 nbody][ncoef] for several. */
-static int rows_check(shcap_h5 *f, const char *path, size_t nt, int nbody, size_t ncoef)
-{
-	size_t dims[SHCAP_H5_MAXRANK];
-	int rank, st;
-
-	if (nbody == 1)
-		return shcap_state_check(f, path, nt, ncoef);
-	if ((st = shcap_h5_shape(f, path, &rank, dims)))
-		return st;
-	if (rank != 3 || dims[0] != nt || dims[1] != 3 * (size_t)nbody || dims[2] != ncoef)
-		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
-		                   "%zux%dx%zu (%d bodies)", path, nt, 3 * nbody, ncoef, nbody);
-	return 0;
-}
 
 int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 {
@@ -375,11 +359,12 @@ int shcap_export_input_read(shcap_h5 *run, struct shcap_export_input *in)
 		st = shcap_error(SHCAP_EFORMAT, "/state holds no states");
 		goto fail;
 	}
-	in->nbody = in->mesh->nbody > 0 ? in->mesh->nbody : 1;
-	if ((st = rows_check(run, "/state/x", in->nt, in->nbody, in->mesh->ncoef)))
+	in->nbody = in->mesh->nbody; /* >= 1 for every mesh read */
+	if ((st = shcap_state_check_bodies(run, "/state/x", in->nt, in->nbody, in->mesh->ncoef)))
 		goto fail;
 	in->has_u = shcap_h5_has(run, "/state/u");
-	if (in->has_u && (st = rows_check(run, "/state/u", in->nt, in->nbody, in->mesh->ncoef)))
+	if (in->has_u &&
+	    (st = shcap_state_check_bodies(run, "/state/u", in->nt, in->nbody, in->mesh->ncoef)))
 		goto fail;
 	return 0;
 fail:

@@ -647,31 +647,8 @@ int shcap_moments_available(const struct shcap_moments_source *src,
 	       (q->needs == SHCAP_MOMENTS_NEEDS_F && load_available(src));
 }
 
-/* The bodies of a mesh: files older than several bodies, and meshes read before the
- * reader knew them, hold one. */
-static int mesh_nbody(const shcap_mesh *m)
-{
-	return m->nbody > 0 ? m->nbody : 1;
-}
-
-/* Dataset path holds nt states of nbody bodies: [nt][3][ncoef] for one (the check and
- * message of lib/state), [nt][3 nbody][ncoef] for several. */
-static int rows_check(shcap_h5 *f, const char *path, size_t nt, int nbody, size_t ncoef)
-{
-	size_t dims[SHCAP_H5_MAXRANK];
-	int rank, st;
-
-	if (nbody == 1)
-		return shcap_state_check(f, path, nt, ncoef);
-	if ((st = shcap_h5_shape(f, path, &rank, dims)))
-		return st;
-	if (rank != 3 || dims[0] != nt || dims[1] != 3 * (size_t)nbody || dims[2] != ncoef)
-		return shcap_error(SHCAP_EFORMAT, "dataset %s has the wrong shape, expected "
-		                   "%zux%dx%zu (%d bodies)", path, nt, 3 * nbody, ncoef, nbody);
-	return 0;
-}
-
-/* The first n rows of the integer dataset path [>= n][2] into v (2 n): lib/h5io reads
+/* The first n rows of the numeric dataset path [>= n][2] into v (2 n): integers (as
+ * shcap(5) has them) or doubles (as lib/state streams them); lib/h5io reads
  * floating-point data only. */
 static int read_pairs(shcap_h5 *f, const char *path, size_t n, double *v)
 {
@@ -681,8 +658,9 @@ static int read_pairs(shcap_h5 *f, const char *path, size_t n, double *v)
 
 	if (ds < 0 || (sp = H5Dget_space(ds)) < 0 || (ty = H5Dget_type(ds)) < 0 ||
 	    H5Sget_simple_extent_ndims(sp) != 2 || H5Sget_simple_extent_dims(sp, hd, NULL) < 0 ||
-	    H5Tget_class(ty) != H5T_INTEGER || hd[0] < n || hd[1] != 2)
-		st = shcap_error(SHCAP_EFORMAT, "%s: need integers [%zu][2]", path, n);
+	    (H5Tget_class(ty) != H5T_INTEGER && H5Tget_class(ty) != H5T_FLOAT) || hd[0] < n ||
+	    hd[1] != 2)
+		st = shcap_error(SHCAP_EFORMAT, "%s: need numbers [%zu][2]", path, n);
 	else if (H5Sselect_hyperslab(sp, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
 	         (mem = H5Screate_simple(2, count, NULL)) < 0 ||
 	         H5Dread(ds, H5T_NATIVE_DOUBLE, mem, sp, H5P_DEFAULT, v) < 0)
@@ -791,7 +769,7 @@ static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	char x[SHCAP_STATE_PATHMAX];
 	int st;
 
-	src->nbody = mesh_nbody(src->mesh);
+	src->nbody = src->mesh->nbody; /* >= 1 for every mesh read */
 
 	src->has_state = shcap_h5_has(f, src->group);
 	src->nt = 1;
@@ -802,11 +780,12 @@ static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	if (src->nt == 0)
 		return shcap_error(SHCAP_EFORMAT, "%s holds no states", src->group);
 	snprintf(x, sizeof x, "%s/x", src->group);
-	if ((st = rows_check(f, x, src->nt, src->nbody, src->mesh->ncoef)))
+	if ((st = shcap_state_check_bodies(f, x, src->nt, src->nbody, src->mesh->ncoef)))
 		return st;
 	src->has_u = shcap_h5_has(f, src->u_path);
 	if (src->has_u &&
-	    (st = rows_check(f, src->u_path, src->nt, src->nbody, src->mesh->ncoef)))
+	    (st = shcap_state_check_bodies(f, src->u_path, src->nt, src->nbody,
+	                                   src->mesh->ncoef)))
 		return st;
 	return 0;
 }
