@@ -88,6 +88,22 @@ awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
 	END { exit bad }' pg.tsv
 report $? "/state/gap and its pair (0.75, bodies 1 and 2) in the columns gap, gap_pair_1, gap_pair_2"
 
+# a real pair run of shcap-step (p 4, two spheres 2.6 apart, 0.3 s): its /state/gap and
+# /state/gap_pair (doubles, as lib/state streams them) are the table's gap columns
+shcap-mesh -q -p 4 -o m4.h5 && "$craft" pair m4.h5 m4p.h5 2.6,0,0 2>log &&
+	shcap-step -q --threads 1 --ca 0.15 --t-end 0.5 --dt-out 0.25 -o rp.h5 m4p.h5 2>>log &&
+	shcap-moments -q --tsv rp.h5 >rp.tsv 2>>log
+report $? "a pair run of shcap-step (two spheres 2.6 apart, p 4): shcap-moments --tsv"
+h5dump -m %.17g -y -w 0 -d /state/gap rp.h5 | sed -n '/DATA {/,/}/p' | tr -s ', ' '\n\n' |
+	grep '^[0-9]' >gap.txt
+awk -F '\t' 'NR == FNR { g[FNR - 1] = $1; n = FNR; next }
+	FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+	{ k = int((FNR - 2) / 2); e = $c["gap"] - g[k]; if (e < 0) e = -e; if (e > m) m = e
+	  if ($c["gap_pair_1"] != 1 || $c["gap_pair_2"] != 2) bad = 1; rows++ }
+	END { printf "%d gaps, %d rows, largest difference %g\n", n, rows, m
+	      exit !(n == 3 && rows == 6 && m < 1e-11 && !bad) }' gap.txt rp.tsv >log
+report $? "the gap columns are the run's /state/gap (12 digits) and pair (1, 2) on both bodies' rows ($(cat log))"
+
 # swapping the bodies swaps the rows: each row of the swapped pair is the pair's row of
 # the other body, the relative position negated, all else to the digit
 awk -F '\t' 'NR == FNR { if (FNR > 1) row[$1, $2] = $0; else h = $0; next }
