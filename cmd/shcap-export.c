@@ -260,8 +260,12 @@ static void write_export(shcap_h5 *f, const struct shcap_export_input *in,
 		tool_die(st, a->xmf, NULL);
 	}
 	free(text);
-	tool_note("%s: %zu of %zu states, t = %g to %g, in %s", a->xmf, rep.exported, in->nt,
-	          rep.t_first, rep.t_last, a->fields);
+	if (in->nbody > 1)
+		tool_note("%s: %zu of %zu states of %d bodies, t = %g to %g, in %s", a->xmf,
+		          rep.exported, in->nt, in->nbody, rep.t_first, rep.t_last, a->fields);
+	else
+		tool_note("%s: %zu of %zu states, t = %g to %g, in %s", a->xmf, rep.exported, in->nt,
+		          rep.t_first, rep.t_last, a->fields);
 }
 
 int main(int argc, char **argv)
