@@ -104,6 +104,24 @@ awk -F '\t' 'NR == FNR { g[FNR - 1] = $1; n = FNR; next }
 	      exit !(n == 3 && rows == 6 && m < 1e-11 && !bad) }' gap.txt rp.tsv >log
 report $? "the gap columns are the run's /state/gap (12 digits) and pair (1, 2) on both bodies' rows ($(cat log))"
 
+# the gnuplot scripts draw a curve per body from the long table (every N-th line): each
+# body's trajectory is its own rows' (gnuplot's table of the plot against the columns)
+if command -v gnuplot >/dev/null 2>&1; then
+	gnuplot -c "$top/share/gnuplot/trajectory.gp" rp.tsv traj.png 2>log &&
+		gnuplot -c "$top/share/gnuplot/dhat.gp" rp.tsv dhat.png 2>>log && [ -s traj.png ] &&
+		[ -s dhat.png ] &&
+		gnuplot -e "set datafile separator '\t'; set table 'tab.txt';
+			plot for [b = 1:2] 'rp.tsv' every 2::(b - 1) using 'centroid_x':'centroid_y'" 2>>log &&
+		awk -F '\t' 'NR == FNR { if (FNR > 1) w[n++] = sprintf("%.4g %.4g", $6, $7); next }
+			/^ *[-0-9]/ { split($0, v, " "); g[m++] = sprintf("%.4g %.4g", v[1], v[2]) }
+			END { for (k = 0; k < n; k++) { j = k % 2 * (n / 2) + int(k / 2)
+			      if (w[k] != g[j]) { print "row", k, w[k], "plotted", g[j]; exit 1 } }
+			      exit !(n == m && n == 6) }' rp.tsv tab.txt >>log
+	report $? "trajectory.gp and dhat.gp draw the long table; every 2::(b-1) picks body b's rows"
+else
+	skip "gnuplot not installed: the scripts not run on two bodies"
+fi
+
 # swapping the bodies swaps the rows: each row of the swapped pair is the pair's row of
 # the other body, the relative position negated, all else to the digit
 awk -F '\t' 'NR == FNR { if (FNR > 1) row[$1, $2] = $0; else h = $0; next }

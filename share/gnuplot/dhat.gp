@@ -24,5 +24,15 @@ set yrange [0:*]
 set grid
 set key outside bottom center horizontal
 set title "Deformation and shear rate"
+# several bodies (a column body, a line per state and body, shcap-moments(1)): a curve
+# each, every N-th line from body b's first
+N = int(system(sprintf("awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == \"body\") c = i } NR > 1 && c && $c > n { n = $c } END { print n + 0 }' '%s'", in)))
+if (N == 0) {
 plot in using "t":"d_hat" with lines lw 2 title "D̂(t)", \
      in using "t":"gamma" axes x1y2 with lines lw 1 dt 2 lc rgb "#808080" title "γ̇(t) / γ̇_{max}"
+} else {
+plot for [b = 1:N] in every N::(b - 1) using "t":"d_hat" with lines lw 2 lc b \
+         title sprintf("D̂(t), body %d", b), \
+     in every N using "t":"gamma" axes x1y2 with lines lw 1 dt 2 lc rgb "#808080" \
+         title "γ̇(t) / γ̇_{max}"
+}

@@ -20,5 +20,15 @@ set ylabel "y / a   (height above the wall)"
 set grid
 set key outside bottom center horizontal
 set title "Trajectory in the shear plane"
+# several bodies (a column body, a line per state and body, shcap-moments(1)): a path
+# each, every N-th line from body b's first
+N = int(system(sprintf("awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == \"body\") c = i } NR > 1 && c && $c > n { n = $c } END { print n + 0 }' '%s'", in)))
+if (N == 0) {
 plot in using "centroid_x":"centroid_y" with lines lw 2 title "centre of mass x_c", \
      in using "surface_centroid_x":"surface_centroid_y" with lines lw 1 dt 2 title "surface centroid"
+} else {
+plot for [b = 1:N] in every N::(b - 1) using "centroid_x":"centroid_y" with lines lw 2 lc b \
+         title sprintf("body %d: centre of mass", b), \
+     for [b = 1:N] in every N::(b - 1) using "surface_centroid_x":"surface_centroid_y" \
+         with lines lw 1 dt 2 lc b title sprintf("body %d: surface centroid", b)
+}
