@@ -770,7 +770,6 @@ static int states_scan(shcap_h5 *f, struct shcap_moments_source *src)
 	int st;
 
 	src->nbody = src->mesh->nbody; /* >= 1 for every mesh read */
-
 	src->has_state = shcap_h5_has(f, src->group);
 	src->nt = 1;
 	if (!src->has_state)

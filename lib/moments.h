@@ -22,7 +22,10 @@
  * shcap_moments_measure() measures every stored state (in parallel, OpenMP) into memory,
  * shcap_moments_write() writes them as the group /moments of shcap(5); the companions of
  * a run's error estimate are sources too (shcap_moments_estimate_read), measured the same
- * way. shcap-moments(1) is those calls apart from option parsing and the table of --tsv. */
+ * way. A run of several bodies is measured body by body, each from its own rows of the
+ * states with its own reference, and shcap_moments_total() gives the suspension's
+ * quantities of a state. shcap-moments(1) is those calls apart from option parsing and
+ * the table of --tsv. */
 #ifndef SHCAP_MOMENTS_H
 #define SHCAP_MOMENTS_H
 
