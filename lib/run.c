@@ -207,8 +207,9 @@ static int leg_alloc(struct leg *L, shcap_h5 *f, const char *group, const shcap_
 	return 0;
 }
 
-/* The state's velocity at the leg's time, and with several bodies the smallest gap of
- * that evaluation, appended before the state (whose time is appended last). */
+/* The state's velocity at the leg's time, and with several bodies the smallest gap
+ * between two surfaces (shcap_mesh_closest: to their nearest points), appended before
+ * the state (whose time is appended last). */
 static int leg_velocity(struct leg *L, int with_gap)
 {
 	int st = shcap_bodies_velocity(L->bodies, L->t, L->x, L->u), pair[2];
@@ -216,7 +217,8 @@ static int leg_velocity(struct leg *L, int with_gap)
 
 	if (st || L->nbody == 1 || !with_gap)
 		return st;
-	gap = shcap_bodies_gap(L->bodies, pair);
+	if ((st = shcap_mesh_closest(L->mesh->p, L->nbody, L->x, &gap, pair)))
+		return st;
 	L->gap_min = fmin(L->gap_min, gap);
 	return shcap_state_append_gap(L->f, gap, pair);
 }

@@ -165,6 +165,7 @@ static void suspension(void)
 
 int main(void)
 {
+	setvbuf(stdout, NULL, _IOLBF, 0); /* each figure as it is measured */
 	pair_against_one();
 	cost_against_n();
 	suspension();
