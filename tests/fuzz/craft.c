@@ -119,8 +119,9 @@ static int pair_dataset(shcap_h5 *f, shcap_h5 *g, const char *path, const double
 	return st;
 }
 
-/* /state/gap [n] = gap and /state/gap_pair [n][2] = (1, 2), integers as a run of
- * several bodies writes them. */
+/* /state/gap [n] = gap and /state/gap_pair [n][2] = (1, 2) as 32-bit integers (lib/state
+ * streams doubles; a reader takes either, and a real run of the tests gives the
+ * doubles). */
 static int pair_gap(shcap_h5 *g, size_t n, double gap)
 {
 	double *v = malloc(n * sizeof *v);
