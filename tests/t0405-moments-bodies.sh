@@ -66,8 +66,9 @@ awk -v off=0,0,0 -f same.awk p.tsv >log
 test $? -ne 0
 report $? "the comparison fails without the offset (so it can fail)"
 
-# the totals: equal bodies, so twice one body's stresslet and volume, and its dN; the
-# relative position D to the last digit (the centroids differ by the shift alone)
+# the totals: equal bodies, so twice one body's stresslet and volume, and its dN (12
+# digits of stresslets up to 1.2: 1e-11 measured, 1e-10); the relative position D to
+# round-off (4e-16 measured, 1e-12: the centroids differ by the shift alone)
 awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
 	$2 == 1 { split("xx xy xz yy yz zz", k, " ")
 		for (j = 1; j <= 6; j++) {
@@ -164,19 +165,19 @@ awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
 		exit !($1 == "body" && $2 == "ca" && $(NF - 2) == "pair_drift_x") }' pl.tsv &&
 	test "$(wc -l <pl.tsv)" -eq 3
 report $? "two bodies: a header beginning body, ca, ending pair_drift_x, _y, _z; a line per body"
-# the bodies' results agree but the height (2 and 2.5); u_lat_mean is a difference of
-# heights, 2.5 - 2 apart (round-off 1e-16 divided by the window), measured 2e-16 apart
+# the bodies' results agree but the height (2 and 2.5): to 6e-13 relative measured (the
+# last digit of u_lat_mean_err, a difference of heights 0.5 apart), checked at 5e-12
 awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[i] = $i; next }
 	NR == 2 { for (i = 1; i <= NF; i++) a[i] = $i; next }
 	{ for (i = 2; i <= NF; i++) {
 		if (c[i] == "height") { if (!(a[i] == 2 && $i == 2.5)) bad = bad " height"; continue }
 		e = $i - a[i]; if (e < 0) e = -e; s = a[i] < 0 ? -a[i] : a[i]
-		if (e > 1e-10 * s + 1e-15) bad = bad " " c[i] } }
+		if (e > 5e-12 * s + 1e-15) bad = bad " " c[i] } }
 	END { print "differ:" bad; exit bad != "" }' pl.tsv >log
 report $? "shcap-lag: the two bodies' lines agree but their heights (2, 2.5)"
 awk -F '\t' 'NR > 1 { for (i = NF - 2; i <= NF; i++) { e = $i < 0 ? -$i : $i; if (e > m) m = e } }
-	END { printf "largest drift %g\n", m; exit !(m < 1e-12) }' pl.tsv >log
-report $? "a pair translated rigidly together: no relative drift per period ($(cat log))"
+	END { printf "largest drift %g\n", m; exit !(m < 1e-14) }' pl.tsv >log
+report $? "a pair translated rigidly together: no relative drift per period (round-off of positions near 3, 4e-16 measured: 1e-14) ($(cat log))"
 awk -F '\t' 'NR == FNR { l[FNR] = $0; next }
 	FNR > 1 { split(l[5 - FNR], o, "\t")
 		  for (i = 2; i <= NF; i++) if ($i != (i > NF - 3 ? -o[i] : o[i])) exit 1 }' pl.tsv psl.tsv &&
@@ -244,8 +245,8 @@ shcap-export --profile 0 p.h5 >prof.tsv 2>log &&
 	awk -F '\t' 'NR == 1 { exit !($3 == "body" && $4 == "phi") }' prof.tsv &&
 	awk -F '\t' 'NR > 1 && NF { if ($3 == 1) x1[$4] = $6; else if ($3 == 2) x2[$4] = $6 }
 		END { for (k in x1) { e = x2[k] - x1[k] - 3; if (e < 0) e = -e; if (e > m) m = e; n++ }
-		      printf "%d points, largest deviation %g\n", n, m; exit !(n > 10 && m < 1e-9) }' prof.tsv >log
-report $? "--profile of two bodies: a column body; body 2's section is body 1's moved by 3 in x ($(cat log))"
+		      printf "%d points, largest deviation %g\n", n, m; exit !(n > 10 && m < 5e-11) }' prof.tsv >log
+report $? "--profile of two bodies: a column body; body 2's section is body 1's moved by 3 in x (12 digits of values up to 4: 5e-12 measured, 5e-11) ($(cat log))"
 
 echo "1..$n"
 [ "$failed" -eq 0 ]
