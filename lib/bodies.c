@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "bodies.h"
+#include "mesh.h"
 #include "pairs.h"
 #include "sht.h"
 #include "status.h"
@@ -130,12 +131,12 @@ double shcap_bodies_gap(const shcap_bodies *b, int pair[2])
 	return b->gap;
 }
 
-void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[4])
+void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[5])
 {
 	if (b->pairs)
 		shcap_pairs_counts(b->pairs, counts);
 	else
-		memset(counts, 0, 4 * sizeof *counts);
+		memset(counts, 0, 5 * sizeof *counts);
 }
 
 int shcap_bodies_set_quad_tol(shcap_bodies *b, double tol)
@@ -170,17 +171,16 @@ static void place_targets(shcap_bodies *b, int i, const double *x)
 	}
 }
 
-/* The gap of body j's surface to body i's targets, for the record and the contact. */
-static int note_gap(shcap_bodies *b, int i, int j, double gap, int st)
+/* The smallest gap between two surfaces of x, to their nearest points
+ * (shcap_mesh_closest); a contact when it is below the contact gap. */
+static int check_contact(shcap_bodies *b, const double *x)
 {
-	if (gap < b->gap) {
-		b->gap = gap;
-		b->pair[0] = i < j ? i : j, b->pair[1] = i < j ? j : i;
-	}
-	if (st == SHCAP_EUNSTABLE || (!st && gap < b->gap_min))
-		return shcap_error(SHCAP_EUNSTABLE, "contact: bodies %d and %d %s (gap %.3g a, "
-		                   "below the contact gap %.3g a)", b->pair[0] + 1, b->pair[1] + 1,
-		                   gap > 0 ? "touch" : "overlap", gap, b->gap_min);
+	int st = shcap_mesh_closest(b->p, b->n, x, &b->gap, b->pair);
+
+	if (!st && !(b->gap >= b->gap_min))
+		st = shcap_error(SHCAP_EUNSTABLE, "contact: bodies %d and %d %s (gap %.3g a, below "
+		                 "the contact gap %.3g a)", b->pair[0] + 1, b->pair[1] + 1,
+		                 b->gap > 0 ? "touch" : "overlap", b->gap, b->gap_min);
 	return st;
 }
 
@@ -191,7 +191,6 @@ static int add_pair_terms(shcap_bodies *b, const double *x, double *u)
 	struct shcap_capsule_load load;
 	int st = 0;
 
-	b->gap = INFINITY, b->pair[0] = b->pair[1] = -1;
 	for (int i = 0; i < b->n; i++)
 		place_targets(b, i, x);
 	memset(b->ut, 0, 3 * b->nt * (size_t)b->n * sizeof *b->ut);
@@ -199,14 +198,10 @@ static int add_pair_terms(shcap_bodies *b, const double *x, double *u)
 		if ((st = shcap_capsule_last_load(b->cap[j], &load)) ||
 		    (st = shcap_pairs_bind(b->pairs, x + blk * j, &load)))
 			break;
-		for (int i = 0; i < b->n && !st; i++) {
-			double gap = INFINITY;
-			if (i == j)
-				continue;
-			st = shcap_pairs_add(b->pairs, b->nt, b->xt + 3 * b->nt * i, b->scale,
-			                     b->ut + 3 * b->nt * i, &gap);
-			st = note_gap(b, i, j, gap, st);
-		}
+		for (int i = 0; i < b->n && !st; i++)
+			if (i != j)
+				st = shcap_pairs_add(b->pairs, b->nt, b->xt + 3 * b->nt * i, b->scale,
+				                     b->ut + 3 * b->nt * i, NULL);
 	}
 	for (int i = 0; i < b->n && !st; i++)
 		for (int k = 0; k < 3; k++) {
@@ -232,6 +227,8 @@ static int evaluate(shcap_bodies *b, double t, const double *x, double *u, int m
 		return motion ? shcap_capsule_motion(b->cap[0], t, x, u)
 		              : shcap_capsule_velocity(b->cap[0], t, x, u);
 	b->evals++;
+	if ((st = check_contact(b, x)))
+		return st;
 	for (int i = 0; i < b->n && !st; i++)
 		st = shcap_capsule_velocity(b->cap[i], t, x + blk * i, u + blk * i);
 	if (!st)

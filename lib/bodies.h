@@ -49,14 +49,15 @@ int shcap_bodies_motion(shcap_bodies *b, double t, const double *x, double *v);
  * capsule's). */
 long shcap_bodies_evals(const shcap_bodies *b);
 
-/* The smallest surface gap of the last evaluation between any two bodies, and the pair
- * (0-based, i < j); INFINITY and -1, -1 for one body or before any evaluation. The gap is
- * a target node's distance to the other surface (pairs.h): accurate to its nearest point
- * within two node spacings, over the nodes of the degree p + 1 grid. */
+/* The smallest surface gap of the last evaluation between any two bodies, to their
+ * nearest points (shcap_mesh_closest), and the pair (0-based, i < j); INFINITY and -1, -1
+ * for one body or before any evaluation. Every evaluation of several bodies measures it
+ * first and stops at a contact, so that no velocity of surfaces closer than the contact
+ * gap is computed. */
 double shcap_bodies_gap(const shcap_bodies *b, int pair[2]);
 
 /* The targets of the pair terms so far by rule (shcap_pairs_counts); 0 for one body. */
-void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[4]);
+void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[5]);
 
 /* The terms evaluated: the capsules', and "pair-interaction" for N > 1. */
 const char *shcap_bodies_terms(const shcap_bodies *b);

@@ -10,7 +10,7 @@
 #include "sht.h"
 #include "status.h"
 
-enum { PLAIN = 3, NEAR = PLAIN };       /* plain rules 0..2, then the near-singular one */
+enum { PLAIN = 4, NEAR = PLAIN };       /* plain rules 0..3, then the near-singular one */
 
 /* A plain rule: the source's surface and load on the grid of degree deg, point-major. */
 struct plain {
@@ -53,8 +53,9 @@ shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol)
 		return NULL;
 	}
 	pp->p = p, pp->q = q, pp->wall = wall, pp->tol = tol, pp->forced = -1;
-	for (int l = 0; l < PLAIN; l++)
-		pp->rule[l].deg = q << l; /* q, 2q, 4q */
+	pp->rule[0].deg = p + 1; /* the load truncated: only a radius away or more */
+	for (int l = 1; l < PLAIN; l++)
+		pp->rule[l].deg = q << (l - 1); /* q, 2q, 4q */
 	return pp;
 }
 
@@ -247,6 +248,10 @@ static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
 			                   -d);
 		}
 		need = shcap_kernelsum_degree(d, pp->radius, pp->tol, pp->rule[0].deg);
+		/* the load truncated to degree p + 1 loses its tail, whose field falls by
+		 * (R/(R + d))^(p+2) <= 2^-(p+2) a radius away: rule 0 from there on only */
+		if (d < pp->radius)
+			l = 1;
 		while (l < PLAIN && pp->rule[l].deg < need)
 			l++;
 		pp->which[t] = pp->forced >= 0 ? pp->forced : l;

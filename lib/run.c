@@ -106,10 +106,10 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	}
 	/* several bodies: the pair terms' targets by rule, the smallest gap stored */
 	if (r->bodies > 1) {
-		char rules[160];
-		snprintf(rules, sizeof rules, "plain q: %ld, plain 2q: %ld, plain 4q: %ld, "
-		         "near-singular: %ld", r->pair_targets[0], r->pair_targets[1],
-		         r->pair_targets[2], r->pair_targets[3]);
+		char rules[200];
+		snprintf(rules, sizeof rules, "plain p+1: %ld, plain q: %ld, plain 2q: %ld, "
+		         "plain 4q: %ld, near-singular: %ld", r->pair_targets[0], r->pair_targets[1],
+		         r->pair_targets[2], r->pair_targets[3], r->pair_targets[4]);
 		if ((st = shcap_h5_set_int(f, g, "bodies", r->bodies, NULL)) ||
 		    (st = shcap_h5_set_string(f, g, "pair_targets", rules)) ||
 		    (isfinite(r->gap_min) &&
@@ -217,8 +217,7 @@ static int leg_velocity(struct leg *L, int with_gap)
 
 	if (st || L->nbody == 1 || !with_gap)
 		return st;
-	if ((st = shcap_mesh_closest(L->mesh->p, L->nbody, L->x, &gap, pair)))
-		return st;
+	gap = shcap_bodies_gap(L->bodies, pair); /* of this state (bodies.h) */
 	L->gap_min = fmin(L->gap_min, gap);
 	return shcap_state_append_gap(L->f, gap, pair);
 }

@@ -62,7 +62,7 @@ static struct shcap_run_params steady_scene(const shcap_mesh *m)
 	return (struct shcap_run_params){
 		.scene = { .ca = 0.15, .omega = 0, .wall = 1, .law = SHCAP_LAW_NEOHOOKEAN, .lambda = 1 },
 		.height = m->height, .t_end = 1.5, .dt_out = 0.5, .tol = 1e-5,
-		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 } };
+		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 }, .contact_gap = 1e-3 };
 }
 
 /* The run's state at t (x, u, 3 x ncoef of m): the ellipsoid (with the bump) translating

@@ -539,7 +539,7 @@ static struct shcap_run_params steady_scene(const shcap_mesh *m, int law, double
 	return (struct shcap_run_params){
 		.scene = { .ca = 0.15, .omega = 0, .wall = 1, .law = law, .skalak_c = skalak_c, .lambda = 1 },
 		.height = m->height, .t_end = 2, .dt_out = 0.5, .tol = 1e-5,
-		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 } };
+		.method = SHCAP_METHOD_IMEX4, .limits = { 1e-2, 1e-3, 1e-9 }, .contact_gap = 1e-3 };
 }
 
 /* Helper for tests/t0400-moments.sh, not a test: "t-moments --write-run MESH OUT" writes

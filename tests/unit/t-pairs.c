@@ -82,7 +82,7 @@ static double translating(int p, int q, double tol, double gap, long *near)
 		big = fmax(big, sqrt(ue[0] * ue[0] + ue[1] * ue[1] + ue[2] * ue[2]));
 	}
 	shcap_pairs_counts(pp, counts);
-	*near = counts[3];
+	*near = counts[4];
 	shcap_pairs_free(pp);
 	shcap_sht_free(sq);
 	shcap_sht_free(st);
@@ -115,7 +115,7 @@ static double against_near(int p, int q, double gap, long counts[SHCAP_PAIRS_RUL
 	}
 	if (!cap || shcap_capsule_velocity(cap, 0, x, v) || shcap_capsule_last_load(cap, &load) ||
 	    shcap_pairs_bind(pp, x, &load) || shcap_pairs_bind(pr, x, &load) ||
-	    shcap_pairs_set_rule(pr, 3) || shcap_pairs_add(pp, nt, xt, 1, u, NULL) ||
+	    shcap_pairs_set_rule(pr, 4) || shcap_pairs_add(pp, nt, xt, 1, u, NULL) ||
 	    shcap_pairs_add(pr, nt, xt, 1, ur, NULL))
 		err = INFINITY;
 	for (size_t t = 0; t < 3 * nt && isfinite(err); t++) {
@@ -171,8 +171,8 @@ int main(void)
 		long c[SHCAP_PAIRS_RULES];
 		double e = against_near(12, 24, gaps[i], c);
 		printf("# " "capsule load, wall, gap %5.2f: automatic against near-singular %.2e "
-		     "(targets by rule: q %ld, 2q %ld, 4q %ld, near %ld)\n", gaps[i], e, c[0], c[1],
-		     c[2], c[3]);
+		     "(targets by rule: p+1 %ld, q %ld, 2q %ld, 4q %ld, near %ld)\n", gaps[i], e,
+		     c[0], c[1], c[2], c[3], c[4]);
 		ok(e < 1e-5, "capsule load above the wall at gap %g a: the plain sums agree "
 		   "with the near-singular rule to %.2e", gaps[i], e);
 	}
