@@ -164,10 +164,10 @@ static int solve(int n, double a[4][4], double *b)
 	return 1;
 }
 
-/* A minimum along a curve (the rim of a red cell lying on the wall) has a Hessian of
- * rank one less: a relative 1e-6 added to its diagonal keeps the step along the curve
- * finite; in the other directions it only turns Newton's quadratic convergence into a
- * linear one of ratio 1e-6. */
+/* The Hessian of the pair problem is singular where the minimum is degenerate (two
+ * surfaces touching, whose labels can slide together; coaxial rims): a relative 1e-12
+ * added to its diagonal keeps the step finite. Larger, it would stop the search early
+ * at small gaps, where the curvature of a common slide is only gap/R. */
 static void regularise(int n, double h[4][4])
 {
 	double t = 0;
@@ -176,7 +176,7 @@ static void regularise(int n, double h[4][4])
 	for (i = 0; i < n; i++)
 		t += fabs(h[i][i]);
 	for (i = 0; i < n; i++)
-		h[i][i] += 1e-6 * t;
+		h[i][i] += 1e-12 * t;
 }
 
 /* Move the labels by the chart step y (2 per label), its length clipped to STEP_MAX;
@@ -562,7 +562,9 @@ int shcap_mesh_gap(int p, const double *xa, const double *xb, double *gap)
 		g = fmin(deepest_in(&w.a, &w.b, l[0].u, l[1].u),
 		         deepest_in(&w.b, &w.a, l[1].u, l[0].u));
 	} else {
-		/* overlapping: the deeper of the deepest point of a in b and of b in a */
+		/* a node inside (as the normal at its nearest node judges it): the deeper of
+		 * the deepest point of a in b and of b in a; a positive depth means none is
+		 * inside after all, and is then the distance */
 		g = INFINITY;
 		if (ka >= 0)
 			g = deepest_in(&w.b, &w.a, w.sb.u + 3 * w.near_a[ka], w.sa.u + 3 * ka);
@@ -570,8 +572,7 @@ int shcap_mesh_gap(int p, const double *xa, const double *xb, double *gap)
 			g = fmin(g, deepest_in(&w.a, &w.b, w.sa.u + 3 * w.near_b[kb],
 			                       w.sb.u + 3 * kb));
 	}
-	/* overlapping surfaces have a gap <= 0 whatever the search found; touching ones 0 */
-	*gap = g > -TOUCH ? 0 : g;
+	*gap = fabs(g) < TOUCH ? 0 : g;
 done:
 	pair_free(&w);
 	return 0;
