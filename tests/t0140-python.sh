@@ -74,6 +74,23 @@ report $? "D^ and centroid y at the last time are shcap-moments --tsv's (to its 
 near "$(val mean_y_last)" 2 1e-3
 report $? "c_00 of y / sqrt(4 pi) is the centre height, about 2 (coefficient order n*n + n + m)"
 
+# the bodies of a mesh: one body of an older file, and several
+"$py" "$script" bodies sm.h5 >b1.txt 2>log && cp b1.txt log &&
+	[ "$(cut -d' ' -f1-8 b1.txt)" = "1 0 2 0 1 sphere z sphere" ]
+report $? "bodies of a one-body file: body 1 at (0, 2, 0), sphere, axis z (no /mesh@bodies)"
+printf '%s\n' "0 2 0 1 sphere" "3.5 2.5 0.5 1 ellipsoid:1.2,0.9,1 x spheroid:1,1" \
+	"-3.5 1.5 0.5 1.1 rbc - initial" > table.txt
+shcap-mesh -q -p 6 --bodies table.txt -o b3.h5 && "$py" "$script" bodies b3.h5 >b3.txt 2>log
+report $? "bodies of a mesh of three"
+cp b3.txt log
+# the means of a sphere, an ellipsoid and an rbc, symmetric about their centres, are
+# the centres: to the 12 digits printed
+[ "$(cut -d' ' -f1-8 b3.txt)" = "1 0 2 0 1 sphere z sphere
+2 3.5 2.5 0.5 1 ellipsoid:1.2,0.9,1 x spheroid:1,1
+3 -3.5 1.5 0.5 1.1 rbc y initial" ] && awk '{ for (k = 0; k < 3; k++) {
+		d = $(9 + k) - $(2 + k); if (d > 1e-12 || d < -1e-12) exit 1 } }' b3.txt
+report $? "three bodies: centres, radii, shape, axis and reference words body by body; rows 3b..3b+2 of /mesh/position are body b's (their means the centres)"
+
 if "$py" -c 'import matplotlib' 2>/dev/null; then
 	"$py" "$script" plot pmom.h5 dhat.png 2>log && [ "$(head -c 4 dhat.png | tail -c 3)" = PNG ]
 	report $? "plot: D^(t) as a PNG (matplotlib)"

@@ -4,6 +4,7 @@
 The layout is shcap(5); this script shows it as a Python user sees it:
 
     shcap_files.py show RUN.h5 [MOMENTS.h5]   shapes, units and a few values
+    shcap_files.py bodies FILE.h5             the bodies of /mesh, one line each
     shcap_files.py plot MOMENTS.h5 OUT.png    D-hat(t) and gamma(t) with matplotlib
     shcap_files.py mesh [-p P] [-u U] [--height H] [--axes A,B,C] OUT.h5
                                               a mesh file that shcap-step accepts
@@ -26,6 +27,47 @@ def text(v):
 def index(n, m):
     """Position of the coefficient of Y_nm in a coefficient array (lib/sht.h)."""
     return n * n + n + m
+
+
+# ---- reading the bodies of a mesh ----
+
+def mesh_bodies(mesh):
+    """The bodies of group /mesh (shcap(5)) as a list of dicts, body 1 first: centre
+    (3,), radius, shape, axis, reference (the words of the string attributes) and
+    position, reference_coef (3, ncoef): rows 3b, 3b+1, 3b+2 of /mesh/position and
+    /mesh/reference. A file of one body (no /mesh@bodies, no /mesh/centre: every file
+    older than several bodies) has its body at (0, height, 0)."""
+    n = int(mesh.attrs.get("bodies", 1))
+    nc = int(mesh.attrs["ncoef"])
+
+    def words(name, default):
+        if name not in mesh.attrs:
+            return [default] * n
+        v = text(mesh.attrs[name])
+        return v.split(" ") if n > 1 else [v]
+
+    if "centre" in mesh:
+        centre, radius = mesh["centre"][:], mesh["body_radius"][:]
+    else:
+        centre = np.array([[0.0, float(mesh.attrs["height"]), 0.0]])
+        radius = np.array([float(mesh.attrs["radius"])])
+    pos = mesh["position"][:].reshape(n, 3, nc)
+    ref = mesh["reference"][:].reshape(n, 3, nc)
+    shape, axis, refs = words("shape", None), words("axis", "z"), words("reference_shape", None)
+    return [dict(centre=centre[b], radius=float(radius[b]), shape=shape[b], axis=axis[b],
+                 reference=refs[b], position=pos[b], reference_coef=ref[b])
+            for b in range(n)]
+
+
+def show_bodies(path):
+    """One line per body: number (from 1), centre, radius, shape, axis, reference, and
+    the mean of its position over the parameter sphere (c_00 / sqrt(4 pi))."""
+    with h5py.File(path, "r") as f:
+        for b, body in enumerate(mesh_bodies(f["/mesh"])):
+            mean = body["position"][:, index(0, 0)] / np.sqrt(4 * np.pi)
+            print(b + 1, *("%.12g" % v for v in body["centre"]), "%.12g" % body["radius"],
+                  body["shape"], body["axis"], body["reference"],
+                  *("%.12g" % v for v in mean))
 
 
 # ---- reading a run and its moments ----
@@ -133,6 +175,8 @@ def main(argv):
     s = sub.add_parser("show", help="shapes, units and a few values of a run")
     s.add_argument("run")
     s.add_argument("moments", nargs="?")
+    s = sub.add_parser("bodies", help="the bodies of /mesh, one line each")
+    s.add_argument("file")
     s = sub.add_parser("plot", help="D-hat(t) of a moments file, as PNG")
     s.add_argument("moments")
     s.add_argument("png")
@@ -145,6 +189,8 @@ def main(argv):
     o = ap.parse_args(argv)
     if o.cmd == "show":
         show(o.run, o.moments)
+    elif o.cmd == "bodies":
+        show_bodies(o.file)
     elif o.cmd == "plot":
         plot(o.moments, o.png)
     else:
