@@ -162,9 +162,11 @@ void shcap_mesh_free(shcap_mesh *m);
  * distance when apart (surfaces nearer than 1e-10 touch: gap 0); when they overlap,
  * minus the depth of the deepest point of either inside the other, which for two
  * spheres neither of which holds the other's centre is |c1 - c2| - r1 - r2. Measured
- * (t-meshgap): spheres and ellipsoids on a common axis to 1e-13; 0.3 ms a pair at
- * p = 12 when apart, 2.5 ms when they overlap (the depth is a minimum over one
- * surface of the distance to the other, a search within a search). */
+ * (t-meshgap): spheres and ellipsoids on a common axis to 1e-13. Cost at p = 12
+ * (bench-gap): 0.3 ms (two spheres) to 0.7 ms (an ellipsoid and an rbc) a pair when
+ * apart, against 5.8 ms for one velocity evaluation; 2.5 to 5.4 ms when they overlap
+ * (the depth is a minimum over one surface of the distance to the other, a search
+ * within a search). */
 int shcap_mesh_gap(int p, const double *xa, const double *xb, double *gap);
 /* The lowest y of the surface x: its gap to the wall y = 0 (units a). */
 int shcap_mesh_wall_gap(int p, const double *x, double *gap);

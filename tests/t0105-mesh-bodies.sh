@@ -175,5 +175,34 @@ check "--random 6 rbcs with --min-gap 0.1 (gaps on the surfaces)" "$mesh" -q -p 
 	--shape rbc --random 6 --region -4,4,1,2,-4,4 --min-gap 0.1 --seed 2 -o rr.h5
 refused "--random that cannot fit" "cannot place body [0-9]* of 50 in the region with every gap >= 0.2 a: 10000 tries failed" \
 	-p 4 --random 50 --region -2,2,1.5,3,-2,2 --min-gap 0.2
+# ---- hostile files of two bodies (tests/fuzz/craft): any reader refuses them, exit 1 ----
+craft=$TESTBIN/craft
+# hostile DESC WANT FILE: shcap-step on FILE exits 1, its first stderr line has WANT
+hostile() {
+	rm -f out.h5
+	"$step" -q --ca 0.1 --t-end 0.1 -o out.h5 "$3" >stdout.txt 2>stderr.txt
+	_rc=$?
+	if [ $_rc -eq 1 ] && sed -n 1p stderr.txt | grep -q -- "$2" && [ ! -e out.h5 ]; then
+		ok "$1: exit 1, '$(sed -n 1p stderr.txt)'"
+	else nok "$1: exit 1, '$2'" "exit $_rc" "$(cat stderr.txt)"; fi
+}
+if [ -x "$craft" ]; then
+	"$craft" attr-int two.h5 b0.h5 /mesh bodies 0 &&
+	"$craft" attr-int two.h5 b3.h5 /mesh bodies 3 &&
+	"$craft" attr-delete two.h5 bnone.h5 /mesh bodies &&
+	"$craft" attr-string two.h5 words.h5 /mesh shape "sphere" &&
+	"$craft" attr-string two.h5 axis.h5 /mesh axis "z q" &&
+	"$craft" attr two.h5 height.h5 /mesh height 2.5 ||
+		echo "Bail out! tests/fuzz/craft could not write the meshes of two bodies"
+	hostile "/mesh@bodies 0" "b0.h5: /mesh attribute bodies = 0 outside 1..1024" b0.h5
+	hostile "/mesh@bodies 3 for two" "b3.h5: dataset /mesh/centre has shape 2x3, expected 3x3" b3.h5
+	hostile "/mesh@bodies removed from two" "dataset /mesh/centre has shape 2x3, expected 1x3" bnone.h5
+	hostile "one shape for two bodies" "/mesh attribute shape has 1 words, expected 2" words.h5
+	hostile "a bad axis of body 2" "/mesh attribute axis, body 2: expected x, y or z, got 'q'" axis.h5
+	hostile "/mesh@height not body 1's" "/mesh radius 1 and height 2.5 are not body 1's" height.h5
+else
+	skip "no $craft (make unit builds it)"
+fi
+
 printf '1..%d\n' "$n"
 [ "$failed" -eq 0 ]

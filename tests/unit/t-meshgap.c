@@ -94,17 +94,17 @@ static void test_spheres(void)
 	ok(pos > 30 && neg > 20, "both cases tested: %d apart, %d overlapping", pos, neg);
 }
 
-/* Spheres nearly touching: the gap, down to where they touch (1e-10). A common slide
+/* Spheres nearly touching: the gap, down to where they touch (1e-10), and touching. A common slide
  * of both labels costs only gap/R there, so a search that stops early errs by much
  * more than round-off. */
 static void test_near_touch(void)
 {
-	static const double gs[] = { 1e-3, 1e-5, 1e-7, 1e-9 };
+	static const double gs[] = { 1e-3, 1e-5, 1e-7, 1e-9, 0 };
 	double worst = 0, c1[3] = { 0, 3, 0 }, c2[3];
 	int k, p;
 
 	for (p = 6; p <= 12; p += 6)
-		for (k = 0; k < 4; k++) {
+		for (k = 0; k < 5; k++) {
 			shcap_mesh *a, *b;
 			c2[0] = 0.6 * (1.7 + gs[k]), c2[1] = 3, c2[2] = 0.8 * (1.7 + gs[k]);
 			if (!(a = body(p, NULL, NULL, 1, c1)) || !(b = body(p, NULL, NULL, 0.7, c2))) {
@@ -118,7 +118,7 @@ static void test_near_touch(void)
 			shcap_mesh_free(b);
 		}
 	/* measured 1.4e-15 */
-	ok_abs(worst, 0, 1e-14, "spheres 1e-3 to 1e-9 apart, p 6 and 12: the gap to 1e-14");
+	ok_abs(worst, 0, 1e-14, "spheres 1e-3 to 1e-9 apart and touching, p 6 and 12: the gap to 1e-14");
 }
 
 /* Ellipsoids centred on their common axis k, both with their pole on z. */
