@@ -62,7 +62,7 @@ shcap-moments -q -o pmom.h5 pr.h5 && shcap-moments -q --tsv pr.h5 >pmom.tsv &&
 report $? "show reads the run and its moments"
 val() { sed -n "s/^$1 //p" show.txt; }
 cp show.txt log
-test "$(val x_shape)" = "3 3 49" && test "$(val t_shape)" = 3 &&
+test "$(val x_shape)" = "3 3 49" && test "$(val t_shape)" = 3 && test "$(val bodies)" = 1 &&
 	test "$(val centroid_shape)" = "3 3" && test "$(val stresslet_shape)" = "3 3 3"
 report $? "shapes as h5py gives them: /state/x (nt, 3, (p+1)^2), centroid (nt, 3), stresslet (nt, 3, 3)"
 test "$(val x_units)" = a && test "$(val t_units)" = 1/gamma_max && test "$(val law)" = neo-hookean &&

@@ -77,8 +77,9 @@ def show(run, moments=None):
         mesh, scene, state = f["/mesh"], f["/scene"], f["/state"]
         p = int(mesh.attrs["degree"])
         t = state["t"][:]                  # (nt,)  output times
-        x = state["x"][:]                  # (nt, 3, (p+1)**2)  x, y, z coefficients
+        x = state["x"][:]                  # (nt, 3N, (p+1)**2)  x, y, z of body after body
         print("degree", p)
+        print("bodies", len(mesh_bodies(mesh)))
         print("ncoef", int(mesh.attrs["ncoef"]))
         print("law", text(scene.attrs["law"]))
         print("ca", float(scene.attrs["ca"]), text(scene.attrs["ca_units"]))
