@@ -3,18 +3,24 @@
  * status.h. */
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "status.h"
 
 static _Thread_local char errmsg[512];
 
+/* Formatted aside first: a caller may pass the last message itself as an argument
+ * ("unstable at t = 2.5: %s", shcap_errmsg()), which must not be overwritten while it is
+ * read. */
 int shcap_error(int status, const char *fmt, ...)
 {
+	char msg[sizeof errmsg];
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(errmsg, sizeof errmsg, fmt, ap);
+	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
+	memcpy(errmsg, msg, sizeof msg);
 	return status;
 }
 

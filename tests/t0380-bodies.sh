@@ -50,7 +50,8 @@ if exits_with 3 "contact: bodies 1 and 2" "$step" -q --threads 1 --ca 0.1 --t-en
 	ok "a pair driven together stops at --contact-gap 0.3 with exit 3, naming the pair"
 else nok "a contact stops with exit 3" "$(cat log)"; fi
 k=$(states c.h5.partial)
-low=$(h5dump -d /state/gap c.h5.partial 2>/dev/null | sed -n 's/^ *([0-9]*): //p' |
+low=$(h5dump -d /state/gap c.h5.partial 2>/dev/null |
+	awk '/DATA [{]/ { d = 1; next } d && /[}]/ { exit } d' | sed 's/([0-9]*)://' |
 	tr ',' '\n' | awk 'NF { if (m == "" || $1 < m) m = $1 } END { print m }')
 if [ "$k" -ge 2 ] && [ -n "$low" ] && awk -v g="$low" 'BEGIN { exit !(g >= 0.3) }' &&
    grep -q "states up to" log; then
