@@ -131,12 +131,22 @@ double shcap_bodies_gap(const shcap_bodies *b, int pair[2])
 	return b->gap;
 }
 
-void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[5])
+void shcap_bodies_pair_rules(const shcap_bodies *b, char *buf, size_t len)
 {
-	if (b->pairs)
-		shcap_pairs_counts(b->pairs, counts);
-	else
-		memset(counts, 0, 5 * sizeof *counts);
+	long counts[SHCAP_PAIRS_RULES_MAX];
+	size_t k = 0;
+
+	buf[0] = 0;
+	if (!b->pairs)
+		return;
+	shcap_pairs_counts(b->pairs, counts);
+	for (int l = 0, n = shcap_pairs_rules(b->pairs); l < n && k < len; l++) {
+		int d = shcap_pairs_rule_degree(b->pairs, l);
+		if (!counts[l])
+			continue;
+		k += d ? snprintf(buf + k, len - k, "%splain %d: %ld", k ? ", " : "", d, counts[l])
+		       : snprintf(buf + k, len - k, "%snear-singular: %ld", k ? ", " : "", counts[l]);
+	}
 }
 
 int shcap_bodies_set_quad_tol(shcap_bodies *b, double tol)
@@ -178,8 +188,8 @@ static int check_contact(shcap_bodies *b, const double *x)
 	int st = shcap_mesh_closest(b->p, b->n, x, &b->gap, b->pair);
 
 	if (!st && !(b->gap >= b->gap_min))
-		st = shcap_error(SHCAP_EUNSTABLE, "contact: bodies %d and %d %s (gap %.3g a, below "
-		                 "the contact gap %.3g a)", b->pair[0] + 1, b->pair[1] + 1,
+		st = shcap_error(SHCAP_EUNSTABLE, "contact: bodies %d and %d %s (gap %.4g a, below "
+		                 "the contact gap %.4g a)", b->pair[0] + 1, b->pair[1] + 1,
 		                 b->gap > 0 ? "touch" : "overlap", b->gap, b->gap_min);
 	return st;
 }

@@ -56,8 +56,9 @@ long shcap_bodies_evals(const shcap_bodies *b);
  * gap is computed. */
 double shcap_bodies_gap(const shcap_bodies *b, int pair[2]);
 
-/* The targets of the pair terms so far by rule (shcap_pairs_counts); 0 for one body. */
-void shcap_bodies_pair_counts(const shcap_bodies *b, long counts[5]);
+/* The targets of the pair terms so far by rule, as text: "plain 8: 3920, plain 12: 412,
+ * near-singular: 6" (the rules used, pairs.h); "" for one body. */
+void shcap_bodies_pair_rules(const shcap_bodies *b, char *buf, size_t len);
 
 /* The terms evaluated: the capsules', and "pair-interaction" for N > 1. */
 const char *shcap_bodies_terms(const shcap_bodies *b);

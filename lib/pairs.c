@@ -10,7 +10,11 @@
 #include "sht.h"
 #include "status.h"
 
-enum { PLAIN = 4, NEAR = PLAIN };       /* plain rules 0..3, then the near-singular one */
+/* The plain rules' degrees: a ladder from 8 (the lowest at which t-kernelsum measured the
+ * quadrature envelope) up to 4q (rules 0 .. nplain - 1), then the
+ * near-singular rule (rule nplain). */
+static const int ladder[] = { 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384 };
+enum { LADDER = sizeof ladder / sizeof *ladder, PLAIN = SHCAP_PAIRS_RULES_MAX - 1 };
 
 /* A plain rule: the source's surface and load on the grid of degree deg, point-major. */
 struct plain {
@@ -25,6 +29,7 @@ struct shcap_pairs {
 	int p, q, wall;
 	double tol;
 	int forced;             /* shcap_pairs_set_rule: -1 automatic */
+	int nplain;             /* plain rules, the last of degree 4q */
 	struct plain rule[PLAIN];
 	shcap_nearsing *ns;     /* allocated on first near target */
 	int ns_bound;
@@ -32,11 +37,12 @@ struct shcap_pairs {
 	const double *x_coef;
 	struct shcap_capsule_load load;
 	double centre[3], radius, spacing;
+	double e[SHCAP_SHT_PMAX + 1];   /* the load's energy in each degree n <= q */
 	/* per call: each target's rule, gathered targets and their velocities */
 	size_t cap;
 	int *which;
 	double *xt, *ut;
-	long counts[SHCAP_PAIRS_RULES];
+	long counts[SHCAP_PAIRS_RULES_MAX];
 };
 
 shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol)
@@ -53,9 +59,9 @@ shcap_pairs *shcap_pairs_alloc(int p, int q, int wall, double tol)
 		return NULL;
 	}
 	pp->p = p, pp->q = q, pp->wall = wall, pp->tol = tol, pp->forced = -1;
-	pp->rule[0].deg = p + 1; /* the load truncated: only a radius away or more */
-	for (int l = 1; l < PLAIN; l++)
-		pp->rule[l].deg = q << (l - 1); /* q, 2q, 4q */
+	for (int l = 0; l < LADDER && ladder[l] < 4 * q; l++)
+		pp->rule[pp->nplain++].deg = ladder[l];
+	pp->rule[pp->nplain++].deg = 4 * q;
 	return pp;
 }
 
@@ -69,7 +75,7 @@ void shcap_pairs_free(shcap_pairs *pp)
 {
 	if (!pp)
 		return;
-	for (int l = 0; l < PLAIN; l++)
+	for (int l = 0; l < pp->nplain; l++)
 		plain_free(&pp->rule[l]);
 	shcap_nearsing_free(pp->ns);
 	free(pp->which);
@@ -87,20 +93,55 @@ int shcap_pairs_set_tol(shcap_pairs *pp, double tol)
 
 int shcap_pairs_set_rule(shcap_pairs *pp, int l)
 {
-	if (l < -1 || l > NEAR)
+	if (l < -1 || l > pp->nplain)
 		return shcap_error(SHCAP_EINVAL, "pair term: no rule %d", l);
 	pp->forced = l;
 	return 0;
 }
 
-int shcap_pairs_rule_degree(const shcap_pairs *pp, int l)
+int shcap_pairs_rules(const shcap_pairs *pp)
 {
-	return l >= 0 && l < PLAIN ? pp->rule[l].deg : 0;
+	return pp->nplain + 1;
 }
 
-void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES])
+int shcap_pairs_rule_degree(const shcap_pairs *pp, int l)
+{
+	return l >= 0 && l < pp->nplain ? pp->rule[l].deg : 0;
+}
+
+void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES_MAX])
 {
 	memcpy(counts, pp->counts, sizeof pp->counts);
+}
+
+/* The bound load's energy sum_k sum_m g_nm^2 in each degree n. */
+static void spectrum(shcap_pairs *pp)
+{
+	const size_t ncq = shcap_sht_ncoef(pp->q);
+
+	for (int n = 0; n <= pp->q; n++) {
+		pp->e[n] = 0;
+		for (int k = 0; k < 3; k++)
+			for (size_t i = shcap_sht_ncoef(n - 1); i < shcap_sht_ncoef(n); i++)
+				pp->e[n] += pp->load.g_coef[k * ncq + i] * pp->load.g_coef[k * ncq + i];
+	}
+}
+
+/* The lowest degree L to which the load may be truncated for a target d from the
+ * source: the field of its degree-n part falls as rho^(n+1), rho = R/(R + d), so the
+ * tail beyond L weighs sum_{n>L} e_n rho^2n against the whole; q when nothing may go. */
+static int truncation_degree(const shcap_pairs *pp, double d)
+{
+	double rho2 = pow(pp->radius / (pp->radius + d), 2), w = 1, all = 0, tail;
+	double part[SHCAP_SHT_PMAX + 1];
+	int L = pp->q;
+
+	for (int n = 0; n <= pp->q; n++, w *= rho2)
+		all += part[n] = pp->e[n] * w;
+	tail = 0;
+	while (L > 0 && tail + part[L] <= pp->tol * pp->tol * all)
+		tail += part[L--];
+	return L;
 }
 
 int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
@@ -113,8 +154,9 @@ int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
 		return shcap_error(SHCAP_EINVAL, "pair term: load of degree %d, expected %d",
 		                   load->q, pp->q);
 	pp->x_coef = x_coef, pp->load = *load, pp->ns_bound = 0;
-	for (int l = 0; l < PLAIN; l++)
+	for (int l = 0; l < pp->nplain; l++)
 		pp->rule[l].built = 0;
+	spectrum(pp);
 	for (int k = 0; k < 3; k++)
 		pp->centre[k] = x_coef[k * ncp] * 0.5 / sqrt(M_PI); /* Y_00 = 1/(2 sqrt(pi)) */
 	pp->radius = 0;
@@ -231,7 +273,7 @@ static int distance(shcap_pairs *pp, const double x0[3], double *dist)
 	return 0;
 }
 
-/* The rule of each target (PLAIN: near-singular), and the smallest distance. */
+/* The rule of each target (nplain: near-singular), and the smallest distance. */
 static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
 {
 	double dmin = INFINITY;
@@ -247,12 +289,10 @@ static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
 			return shcap_error(SHCAP_EUNSTABLE, "a target %.3g a inside the source body",
 			                   -d);
 		}
+		/* the quadrature's degree and the load's truncation, both within tol */
 		need = shcap_kernelsum_degree(d, pp->radius, pp->tol, pp->rule[0].deg);
-		/* the load truncated to degree p + 1 loses its tail, whose field falls by
-		 * (R/(R + d))^(p+2) <= 2^-(p+2) a radius away: rule 0 from there on only */
-		if (d < pp->radius)
-			l = 1;
-		while (l < PLAIN && pp->rule[l].deg < need)
+		need = fmax(need, truncation_degree(pp, d));
+		while (l < pp->nplain && pp->rule[l].deg < need)
 			l++;
 		pp->which[t] = pp->forced >= 0 ? pp->forced : l;
 	}
@@ -273,7 +313,7 @@ static int sum_rule(shcap_pairs *pp, int l, size_t m, const double *x0, double s
 	if (!k)
 		return 0;
 	pp->counts[l] += (long)k;
-	if (l == NEAR) {
+	if (l == pp->nplain) {
 		if ((s = bind_near(pp)) ||
 		    (s = shcap_nearsing_velocity(pp->ns, k, pp->xt, pp->wall, pp->ut)))
 			return s;
@@ -313,7 +353,7 @@ int shcap_pairs_add(shcap_pairs *pp, size_t m, const double *x0, double scale, d
 	}
 	if (gap)
 		*gap = g;
-	for (int l = 0; l <= NEAR; l++)
+	for (int l = 0; l <= pp->nplain; l++)
 		if ((s = sum_rule(pp, l, m, x0, scale, u)))
 			return s;
 	return 0;

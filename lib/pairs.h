@@ -4,10 +4,11 @@
  *
  * How (pairs.c): each target's distance d to the source surface picks its rule. Far
  * targets take the plain quadrature of the kernel sum (kernelsum.h) on the source grid
- * of the lowest of a few degrees (q, 2q, 4q: the load and the surface upsampled) at
- * which shcap_kernelsum_degree(d, R, tol) says the sum is accurate (from a radius away,
- * also p + 1, the load truncated there: the field of its tail falls by 2^-(p+2) at
- * least); targets closer than
+ * of the lowest degree L of a ladder (8, 12, 16, 24, ... up to 4q: the load truncated to L
+ * below q, the load and the surface upsampled above) at which both errors are within
+ * tol: the quadrature's, by shcap_kernelsum_degree(d, R, tol), and the truncation's,
+ * the load's energy beyond L weighted by rho^2n, rho = R/(R + d) (the field of its
+ * degree-n part falls as rho^(n+1)), against the whole so weighted; targets closer than
  * the top degree reaches take the near-singular rule (nearsing.h), a graded polar
  * quadrature about their nearest surface point. The distance is the nearest fine-grid
  * node's less half the node spacing, refined to the nearest point by Gauss-Newton
@@ -44,15 +45,16 @@ int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
 int shcap_pairs_add(shcap_pairs *pp, size_t m, const double *x0, double scale, double *u,
                     double *gap);
 
-/* Put every later target on rule l (0..3 the plain sums, 4 the near-singular rule), or
- * back on the automatic choice (-1): for tests and benchmarks. SHCAP_EINVAL otherwise. */
-int shcap_pairs_set_rule(shcap_pairs *pp, int l);
-
-/* Targets so far by rule: [0..3] the plain sums of degree p + 1, q, 2q, 4q, [4] the
- * near-singular rule. */
-#define SHCAP_PAIRS_RULES 5
-void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES]);
-/* The degree of plain rule l (0..3). */
+/* The rules: _rules() of them, rule l < _rules() - 1 the plain sum of degree
+ * _rule_degree(l), ascending, the last the near-singular rule (degree 0). At most
+ * SHCAP_PAIRS_RULES_MAX. */
+#define SHCAP_PAIRS_RULES_MAX 16
+int shcap_pairs_rules(const shcap_pairs *pp);
 int shcap_pairs_rule_degree(const shcap_pairs *pp, int l);
+/* Put every later target on rule l, or back on the automatic choice (-1): for tests
+ * and benchmarks. SHCAP_EINVAL for another l. */
+int shcap_pairs_set_rule(shcap_pairs *pp, int l);
+/* Targets so far by rule (SHCAP_PAIRS_RULES_MAX entries, the unused ones 0). */
+void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES_MAX]);
 
 #endif

@@ -106,12 +106,8 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	}
 	/* several bodies: the pair terms' targets by rule, the smallest gap stored */
 	if (r->bodies > 1) {
-		char rules[200];
-		snprintf(rules, sizeof rules, "plain p+1: %ld, plain q: %ld, plain 2q: %ld, "
-		         "plain 4q: %ld, near-singular: %ld", r->pair_targets[0], r->pair_targets[1],
-		         r->pair_targets[2], r->pair_targets[3], r->pair_targets[4]);
 		if ((st = shcap_h5_set_int(f, g, "bodies", r->bodies, NULL)) ||
-		    (st = shcap_h5_set_string(f, g, "pair_targets", rules)) ||
+		    (st = shcap_h5_set_string(f, g, "pair_targets", r->pair_rules)) ||
 		    (isfinite(r->gap_min) &&
 		     (st = shcap_h5_set_double(f, g, "gap_min", r->gap_min, "a"))))
 			return st;
@@ -525,7 +521,7 @@ static void report_leg(const struct leg *L, struct shcap_run_report *report)
 		snprintf(report->terms, sizeof report->terms, "%s", shcap_bodies_terms(L->bodies));
 	if (L->bodies && L->nbody > 1) {
 		report->bodies = L->nbody, report->gap_min = L->gap_min;
-		shcap_bodies_pair_counts(L->bodies, report->pair_targets);
+		shcap_bodies_pair_rules(L->bodies, report->pair_rules, sizeof report->pair_rules);
 	}
 	report->t = L->t_stored;
 	report->outputs = L->n;

@@ -32,7 +32,7 @@ struct shcap_run_report {
 	long quad_evals[4];
 	char terms[128];     /* the terms evaluated (shcap_bodies_terms) */
 	int bodies;          /* several bodies: how many, the targets of their pair terms */
-	long pair_targets[5]; /* by rule (shcap_pairs_counts), the smallest gap stored */
+	char pair_rules[240]; /* by rule (shcap_bodies_pair_rules), the smallest gap stored */
 	double gap_min;
 	long solves;         /* integral-equation solves (lambda != 1), GMRES iterations */
 	long iterations;     /* in all and the most in one solve; 0 for lambda = 1 */

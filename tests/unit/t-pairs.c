@@ -67,7 +67,7 @@ static double translating(int p, int q, double tol, double gap, long *near)
 	double *xc = ellipsoid_coef(p, (double[3]){ 1, 1, 1 }, c0), *g = calloc(3 * ncq, sizeof *g);
 	double *u = calloc(3 * nt, sizeof *u), err = 0, big = 0, gmin;
 	struct shcap_capsule_load load = { q, nq, X, X, g };
-	long counts[SHCAP_PAIRS_RULES];
+	long counts[SHCAP_PAIRS_RULES_MAX];
 
 	for (int k = 0; k < 3; k++)
 		g[k * ncq] = f0[k] * 2 * sqrt(M_PI); /* f0 = f0 2 sqrt(pi) Y_00 */
@@ -82,7 +82,7 @@ static double translating(int p, int q, double tol, double gap, long *near)
 		big = fmax(big, sqrt(ue[0] * ue[0] + ue[1] * ue[1] + ue[2] * ue[2]));
 	}
 	shcap_pairs_counts(pp, counts);
-	*near = counts[4];
+	*near = counts[shcap_pairs_rules(pp) - 1];
 	shcap_pairs_free(pp);
 	shcap_sht_free(sq);
 	shcap_sht_free(st);
@@ -90,9 +90,22 @@ static double translating(int p, int q, double tol, double gap, long *near)
 	return err / big;
 }
 
+/* "degree:targets ..." of the rules used, 0 the near-singular rule. */
+static void rules_text(const shcap_pairs *pp, char *buf, size_t len)
+{
+	long c[SHCAP_PAIRS_RULES_MAX];
+	size_t k = 0;
+
+	shcap_pairs_counts(pp, c);
+	buf[0] = 0;
+	for (int l = 0; l < shcap_pairs_rules(pp) && k < len; l++)
+		if (c[l])
+			k += snprintf(buf + k, len - k, " %d:%ld", shcap_pairs_rule_degree(pp, l), c[l]);
+}
+
 /* The automatic rule against the near-singular one at every target, for the load of a
  * stretched capsule above the wall and targets on an ellipsoid at the gap beside it. */
-static double against_near(int p, int q, double gap, long counts[SHCAP_PAIRS_RULES])
+static double against_near(int p, int q, double gap, char *rules, size_t len)
 {
 	const double ax[3] = { 1.25, 0.9, 0.95 }, c0[3] = { 0, 1.6, 0 };
 	const double ay[3] = { 1.1, 0.85, 1.05 }, c1[3] = { 1.25 + 1.1 + gap, 1.7, 0.05 };
@@ -115,14 +128,14 @@ static double against_near(int p, int q, double gap, long counts[SHCAP_PAIRS_RUL
 	}
 	if (!cap || shcap_capsule_velocity(cap, 0, x, v) || shcap_capsule_last_load(cap, &load) ||
 	    shcap_pairs_bind(pp, x, &load) || shcap_pairs_bind(pr, x, &load) ||
-	    shcap_pairs_set_rule(pr, 4) || shcap_pairs_add(pp, nt, xt, 1, u, NULL) ||
+	    shcap_pairs_set_rule(pr, shcap_pairs_rules(pr) - 1) || shcap_pairs_add(pp, nt, xt, 1, u, NULL) ||
 	    shcap_pairs_add(pr, nt, xt, 1, ur, NULL))
 		err = INFINITY;
 	for (size_t t = 0; t < 3 * nt && isfinite(err); t++) {
 		err = fmax(err, fabs(u[t] - ur[t]));
 		big = fmax(big, fabs(ur[t]));
 	}
-	shcap_pairs_counts(pp, counts);
+	rules_text(pp, rules, len);
 	shcap_capsule_free(cap);
 	shcap_pairs_free(pp), shcap_pairs_free(pr);
 	shcap_sht_free(st);
@@ -158,23 +171,31 @@ int main(void)
 	const double gaps[] = { 2, 1, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01 };
 	const int ng = (int)(sizeof gaps / sizeof *gaps);
 
-	/* measured at p 12, q 24, tol 1e-6: see the diag lines; bounds a few times above */
+	/* measured at p 12, q 24, tol 1e-6: 1.3e-9 at gap 2, 3e-7 to 7.3e-7 at 1 to 0.01
+	 * (each rule as accurate as asked); the bound 2 tol, and the issue's goal */
 	for (int i = 0; i < ng; i++) {
 		long near;
 		double e = translating(12, 24, 1e-6, gaps[i], &near);
-		printf("# " "translating sphere, p 12 q 24 tol 1e-6, gap %5.2f: relative error %.2e, "
-		     "%ld near-singular targets\n", gaps[i], e, near);
-		ok(e < (gaps[i] >= 0.1 ? 1e-5 : 1e-4), "translating sphere at gap %g a: "
-		   "error %.2e within the issue's goal", gaps[i], e);
+		printf("# translating sphere, p 12 q 24 tol 1e-6, gap %5.2f: relative error %.2e, "
+		       "%ld near-singular targets\n", gaps[i], e, near);
+		ok(e < 2e-6 && e < (gaps[i] >= 0.1 ? 1e-5 : 1e-4), "translating sphere at gap "
+		   "%g a: error %.2e within twice the tolerance 1e-6", gaps[i], e);
+	}
+	/* the default tolerance of shcap-step (--quad-tol 1e-5), the goal */
+	for (int i = 3; i < ng; i += 2) {
+		long near;
+		double e = translating(12, 24, 1e-5, gaps[i], &near);
+		ok(e < (gaps[i] >= 0.1 ? 1e-5 : 1e-4), "tolerance 1e-5, gap %g a: error %.2e "
+		   "within the goal (1e-5 from 0.1 a, 1e-4 to 0.02 a)", gaps[i], e);
 	}
 	for (int i = 1; i < ng; i += 2) {
-		long c[SHCAP_PAIRS_RULES];
-		double e = against_near(12, 24, gaps[i], c);
-		printf("# " "capsule load, wall, gap %5.2f: automatic against near-singular %.2e "
-		     "(targets by rule: p+1 %ld, q %ld, 2q %ld, 4q %ld, near %ld)\n", gaps[i], e,
-		     c[0], c[1], c[2], c[3], c[4]);
-		ok(e < 1e-5, "capsule load above the wall at gap %g a: the plain sums agree "
-		   "with the near-singular rule to %.2e", gaps[i], e);
+		char c[200];
+		double e = against_near(12, 24, gaps[i], c, sizeof c);
+		printf("# capsule load, wall, gap %5.2f: automatic against near-singular %.2e "
+		       "(targets by degree, 0 near-singular:%s)\n", gaps[i], e, c);
+		/* measured 1.4e-7 to 3.8e-7 */
+		ok(e < 2e-6, "capsule load above the wall at gap %g a: the plain sums agree "
+		   "with the near-singular rule to %.2e (tolerance 1e-6)", gaps[i], e);
 	}
 	for (int i = 2; i < ng; i += 2) {
 		double seen = 0;
