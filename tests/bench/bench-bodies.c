@@ -3,8 +3,10 @@
  *    Omega 5/3, wall) over one period at p = 12, imex4, tol 1e-5, quad_tol 1e-5, against
  *    one capsule at (0, 2, 0): the ratio of their times (the issue's bound: 3).
  * 2. One evaluation of N = 1 ... 32 capsules on a square lattice 2.5 a apart (gap 0.5 a)
- *    at height 2, p = 8 and 12, 1 and 2 threads: its time, the pair terms' share, the
- *    fitted growth; where the direct sum stops being the right tool.
+ *    at height 2, p = 8 and 12, 1 thread (CPU seconds) and 2 (wall): its time, the pair
+ *    terms' share, the fitted growth, and the N from which the pairs cost more than the
+ *    bodies themselves (beyond it the direct sum's N^2 dominates: where a fast
+ *    multipole method behind lib/kernelsum.h would pay).
  * 3. One period of 16 capsules (4 x 4 lattice) at p = 8 in the paper's scene.
  * Wall and CPU seconds; on a loaded machine read the ratios, measured in one run. */
 #include <math.h>
@@ -86,9 +88,11 @@ static void pair_against_one(void)
 	printf("  ratio pair / one: %.2f wall, %.2f CPU (the issue's bound: 3)\n", w2 / w1, c2 / c1);
 }
 
-/* Seconds of one evaluation of n bodies on the lattice, and the pair terms' share. */
+/* Seconds of one evaluation of n bodies on the lattice, and the pair terms' share: CPU
+ * seconds with one thread (what a loaded machine disturbs least), wall with more. */
 static double one_eval(int n, int p, int threads, double *share)
 {
+	clockid_t clk = threads == 1 ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC;
 	double *c = malloc(3 * n * sizeof *c), *x, *u, t0, t1, tself = 0;
 	const size_t nb = 3 * shcap_sht_ncoef(p);
 	shcap_bodies *b;
@@ -105,15 +109,15 @@ static double one_eval(int n, int p, int threads, double *share)
 	u = malloc(nb * n * sizeof *u);
 	x[0] += 0.01; /* off the reference, so that every body has a load */
 	shcap_bodies_motion(b, 0, x, u); /* warm: tables made on first use */
-	t0 = bench_now();
+	t0 = bench_clock(clk);
 	for (int r = 0; r < reps; r++)
 		shcap_bodies_motion(b, 0, x, u);
-	t1 = (bench_now() - t0) / reps;
-	t0 = bench_now();
+	t1 = (bench_clock(clk) - t0) / reps;
+	t0 = bench_clock(clk);
 	for (int r = 0; r < reps; r++)
 		for (int i = 0; i < n; i++)
 			shcap_capsule_velocity(shcap_bodies_capsule(b, i), 0, x + nb * i, u + nb * i);
-	tself = (bench_now() - t0) / reps;
+	tself = (bench_clock(clk) - t0) / reps;
 	*share = n > 1 ? fmax(0, 1 - tself / t1) : 0;
 	shcap_bodies_free(b);
 	free(c), free(x), free(u);
@@ -126,7 +130,7 @@ static void cost_against_n(void)
 
 	printf("bench-bodies: one evaluation of N capsules 2.5 a apart at height 2 (seconds; "
 	       "pair terms' share)\n");
-	printf("%4s %4s %18s %18s\n", "p", "N", "1 thread", "2 threads");
+	printf("%4s %4s %18s %18s\n", "p", "N", "1 thread (CPU)", "2 threads (wall)");
 	for (int p = 8; p <= 12; p += 4) {
 		double t[6][2];
 		for (int k = 0; k < 6; k++) {

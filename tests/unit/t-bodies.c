@@ -22,6 +22,11 @@
 #include "surface.h"
 
 enum { P = 8, Q = 16 };
+
+/* Two bodies of degree p (fine degree 2p) with sphere references about c1, c2. */
+static shcap_bodies *pair_p(int p, const struct shcap_scene *sc, const double c1[3],
+                            const double c2[3], const double a1[3], const double a2[3],
+                            double *x);
 static const double one[3] = { 1, 1, 1 };
 
 /* Two bodies with sphere references about c1, c2, initial shapes of semi-axes a1, a2. */
@@ -29,15 +34,22 @@ static shcap_bodies *pair(const struct shcap_scene *sc, const double c1[3],
                           const double c2[3], const double a1[3], const double a2[3],
                           double *x)
 {
-	const size_t nb = 3 * shcap_sht_ncoef(P);
-	double *r1 = ellipsoid_coef(P, one, c1), *r2 = ellipsoid_coef(P, one, c2);
-	double *x1 = ellipsoid_coef(P, a1, c1), *x2 = ellipsoid_coef(P, a2, c2);
+	return pair_p(P, sc, c1, c2, a1, a2, x);
+}
+
+static shcap_bodies *pair_p(int p, const struct shcap_scene *sc, const double c1[3],
+                            const double c2[3], const double a1[3], const double a2[3],
+                            double *x)
+{
+	const size_t nb = 3 * shcap_sht_ncoef(p);
+	double *r1 = ellipsoid_coef(p, one, c1), *r2 = ellipsoid_coef(p, one, c2);
+	double *x1 = ellipsoid_coef(p, a1, c1), *x2 = ellipsoid_coef(p, a2, c2);
 	double *ref = malloc(2 * nb * sizeof *ref);
 	shcap_bodies *b;
 
 	memcpy(ref, r1, nb * sizeof *ref), memcpy(ref + nb, r2, nb * sizeof *ref);
 	memcpy(x, x1, nb * sizeof *x), memcpy(x + nb, x2, nb * sizeof *x);
-	b = shcap_bodies_alloc(2, P, Q, ref, sc);
+	b = shcap_bodies_alloc(2, p, 2 * p, ref, sc);
 	free(r1), free(r2), free(x1), free(x2), free(ref);
 	return b;
 }
@@ -201,6 +213,48 @@ static void translation_and_swap(void)
 	free(x);
 }
 
+/* The relative velocity of two stretched capsules 0.05 a apart without flow at degree
+ * p: how well p resolves the loads facing each other across the film. */
+static int close_pass(int p, double dv[3])
+{
+	struct shcap_scene sc = { .ca = 1, .wall = 0, .lambda = 1, .flow = SHCAP_FLOW_NONE };
+	const double a1[3] = { 1.15, 0.9, 0.95 }, a2[3] = { 0.95, 1.1, 1.0 };
+	const double c1[3] = { 0 }, c2[3] = { 1.15 + 0.95 + 0.05, 0, 0.02 };
+	const size_t ncp = shcap_sht_ncoef(p), nb = 3 * ncp;
+	double *x = malloc(2 * nb * sizeof *x), *u = malloc(2 * nb * sizeof *u);
+	shcap_bodies *b = pair_p(p, &sc, c1, c2, a1, a2, x);
+	int s = b ? shcap_bodies_velocity(b, 0, x, u) : SHCAP_ENOMEM;
+
+	for (int k = 0; k < 3; k++)
+		dv[k] = (u[nb + k * ncp] - u[k * ncp]) * 0.5 / sqrt(M_PI);
+	shcap_bodies_free(b);
+	free(x), free(u);
+	return s;
+}
+
+static void close_pass_in_p(void)
+{
+	const int ps[] = { 6, 8, 12, 16 };
+	double dv[4][3], e[3];
+	int s = 0;
+
+	for (int i = 0; i < 4; i++)
+		s |= close_pass(ps[i], dv[i]);
+	for (int i = 0; i < 3; i++) {
+		double d = 0, n = 0;
+		for (int k = 0; k < 3; k++)
+			d += pow(dv[i][k] - dv[3][k], 2), n += pow(dv[3][k], 2);
+		e[i] = sqrt(d / n);
+		printf("# close pass (gap 0.05 a, no flow), p %d: relative velocity (%.6f, %.6f, "
+		       "%.6f), %.2e off p 16's\n", ps[i], dv[i][0], dv[i][1], dv[i][2], e[i]);
+	}
+	/* measured against p 24 (too slow for make check): 4.4e-4, 2.5e-5, 1.3e-6 at p 8,
+	 * 12, 16; against p 16 see the lines above */
+	ok(!s && e[1] < e[0] / 3 && e[2] < e[1] / 3 && e[2] < 1e-4, "a close pass converges "
+	   "in p: the relative velocity %.1e, %.1e, %.1e off p 16's at p 6, 8, 12", e[0],
+	   e[1], e[2]);
+}
+
 int main(void)
 {
 	double e[3];
@@ -218,5 +272,6 @@ int main(void)
 	   "%.2e, %.2e, %.2e at D = 10, 20, 40", e[0], e[1], e[2]);
 	symmetry();
 	translation_and_swap();
+	close_pass_in_p();
 	return done_testing();
 }
