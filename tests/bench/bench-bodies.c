@@ -167,11 +167,17 @@ static void suspension(void)
 		printf("  %ld steps %ld evaluations %.1f s wall %.1f s CPU\n", s, e, w, cpu);
 }
 
-int main(void)
+/* No argument: all three; "pair", "cost" or "suspension": that part alone. */
+int main(int argc, char **argv)
 {
+	const char *part = argc > 1 ? argv[1] : "";
+
 	setvbuf(stdout, NULL, _IOLBF, 0); /* each figure as it is measured */
-	pair_against_one();
-	cost_against_n();
-	suspension();
+	if (!*part || !strcmp(part, "pair"))
+		pair_against_one();
+	if (!*part || !strcmp(part, "cost"))
+		cost_against_n();
+	if (!*part || !strcmp(part, "suspension"))
+		suspension();
 	return 0;
 }
