@@ -105,6 +105,16 @@ states() {
 	h5ls "$1/state/t" 2>/dev/null | sed -n 's/.*{\([0-9]*\)\/Inf}.*/\1/p' | grep . || echo 0
 }
 
+# wait_states FILE K: poll until FILE.partial holds at least K states (at most ~30 s),
+# for a run in the background that a test kills
+wait_states() {
+	_i=0
+	while [ "$(states "$1.partial")" -lt "$2" ] && [ $_i -lt 600 ]; do
+		sleep 0.05; _i=$((_i + 1))
+	done
+	[ "$(states "$1.partial")" -ge "$2" ]
+}
+
 # h5ls_is FILE DESCRIPTION: one test: h5ls -r FILE, runs of spaces squeezed, is exactly
 # standard input (kept in want.txt; the listing in got.txt)
 h5ls_is() {

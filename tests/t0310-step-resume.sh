@@ -19,14 +19,6 @@ export HDF5_USE_FILE_LOCKING
 SCENE="--threads 1 --ca 0.15 --t-end 3 --dt-out 0.1"
 # start OUT: the scene in the background, into OUT(.partial); sets pid
 start() { "$step" -q $SCENE -o "$1" m.h5 2>"$1.err" & pid=$!; }
-# wait_states FILE K: poll until FILE.partial holds at least K states (at most ~20 s)
-wait_states() {
-	i=0
-	while [ "$(states "$1.partial")" -lt "$2" ] && [ $i -lt 400 ]; do
-		sleep 0.05; i=$((i + 1))
-	done
-	[ "$(states "$1.partial")" -ge "$2" ]
-}
 # resume OUT WHAT: one test: --resume of the scene into OUT exits 0, leaves OUT and no
 # OUT.partial
 resume() {

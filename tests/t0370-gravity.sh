@@ -70,8 +70,7 @@ SCENE="--threads 1 --ca 0.15 --gravity 0,-0.1,0 --t-end 2 --dt-out 0.1"
 "$mesh" -q -p 8 -o m8.h5
 "$step" -q $SCENE -o full.h5 m8.h5 || nok "the uninterrupted settling run"
 "$step" -q $SCENE -o r.h5 m8.h5 2>/dev/null & pid=$!
-i=0
-while [ "$(states r.h5.partial)" -lt 3 ] && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
+wait_states r.h5 3
 kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null; pid=
 k=$(states r.h5.partial)
 if [ "$k" -ge 3 ] && [ "$k" -lt 21 ] && "$step" -q $SCENE --resume -o r.h5 2>err.txt &&

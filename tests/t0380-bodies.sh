@@ -62,8 +62,7 @@ else nok "the states before the contact kept" "states $k, gap $low" "$(cat log)"
 SCENE="--threads 1 --ca 0.15 --t-end 1.5 --dt-out 0.1"
 "$step" -q $SCENE -o full.h5 pair.h5 || nok "the uninterrupted pair run"
 "$step" -q $SCENE -o r.h5 pair.h5 2>/dev/null & pid=$!
-i=0
-while [ "$(states r.h5.partial)" -lt 3 ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+wait_states r.h5 3
 kill -KILL $pid 2>/dev/null; wait $pid 2>/dev/null; pid=
 k=$(states r.h5.partial)
 if [ "$k" -ge 3 ] && [ "$k" -lt 16 ] && "$step" -q $SCENE --resume -o r.h5 2>err.txt &&
