@@ -30,7 +30,8 @@ capsules (λ = 1, no bending), initially spherical and unstressed, centres in th
 plane z = 0: body 1 at (X/2, H − Δy₀/2), body 2 at (−X/2, H + Δy₀/2), so the relative
 position r = x_c(2) − x_c(1) starts at (−X, Δy₀) and the shear carries body 2 over body
 1; unbounded (\`--no-wall\`) or about the mid-height H above the wall.  Settings:
-$SETTINGS (the near-rigid Ca = 0.02 at tol 1e-5, see the Makefile).  Ca = μγ̇a/Gs, Gs
+$SETTINGS (the near-rigid Ca = 0.02 at tol 1e-5; the stiffer Ca = 0.02 and 0.05 with the
+volume bound at 3 % instead of 1 %, a name's key vd: the Makefile says why).  Ca = μγ̇a/Gs, Gs
 the membrane's shear modulus (shcap's, and the paper's).
 
 ## 1. Steady shear: the net displacement of a pass
@@ -43,22 +44,23 @@ relaxing.  Near the wall each body's displacement at t\* is given less that of a
 capsule alone from the same height over the same time (the wall's own lift): "pair's
 share, body 1 / body 2".
 
-| Ca | height | Δy₀ | shift | r_y(end) (r_x) | smallest gap | pair's share, body 1 / body 2 |
-| --- | --- | --- | --- | --- | --- | --- |
+| Ca | height | Δy₀ | shift | r_y(end) (r_x) | smallest gap | pair's share, body 1 / body 2 | volume drift |
+| --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
-awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) {
-	printf "| %s | %s | %s | %s | %s (%s) | %s | %s |\n", $2, hname($3), $4, pm($9, $10), g($11, "%.4f"), g($12, "%.1f"),
-	       g($14, "%.3f"), ($20 ~ /nan/) ? "–" : sprintf("%+.4f / %+.4f ± %.1g", $20, $21, $17)
-}' "$S"
+awk -F'\t' -v p="$P" "$H"'FNR == 1 { f++ } f == 1 { vd[$1] = $8; next } FNR > 1 && isp($1, p) {
+	printf "| %s | %s | %s | %s | %s (%s) | %s | %s | %s |\n", $2, hname($3), $4, pm($9, $10), g($11, "%.4f"), g($12, "%.1f"),
+	       g($14, "%.3f"), ($20 ~ /nan/) ? "–" : sprintf("%+.4f / %+.4f ± %.1g", $20, $21, $17), ($1 in vd) ? vd[$1] : "–"
+}' "$C" "$S"
 cat <<EOF
 
-**The rigid limit** (Ca = 0.02, the stiffest capsule this degree runs: D = 25Ca/12 ≈
-0.04), against the exact 0 of rigid spheres:
+**The rigid limit** (near-rigid capsules, Ca = 0.02: D = 25Ca/12 ≈ 0.04), against the
+exact 0 of rigid spheres:
 
 EOF
 awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) && $2 == 0.02 {
-	printf "- %s, Δy₀ = %s: shift %s\n", hname($3), $4, pm($9, $10)
-}' "$S"
+	printf "- %s, Δy₀ = %s: shift %s\n", hname($3), $4, pm($9, $10); n++
+}
+END { if (!n) print "- no near-rigid pass finished at this degree (the runs that stopped, and why, are listed at the end)." }' "$S"
 awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) { k = $3 SUBSEP $4; s[k, $2] = $9; e[k, $2] = $10; if (!(k in seen)) { seen[k] = 1; o[++n] = k } }
 END {
 	for (i = 1; i <= n; i++) {
@@ -113,13 +115,13 @@ its bar the sum of r_y's bars at the window's ends over the periods); near the w
 heights.  A rigid pair comes back exactly every period: its configuration is a
 function of the strain alone, which returns to zero (Stokes reversibility).
 
-| Ca | height | Δy₀ | 1/Ω | excursion Δy₀/Ω | drift of r_x | drift of r_y | net (wall) | smallest gap |
-| --- | --- | --- | --- | --- | --- | --- | --- | --- |
+| Ca | height | Δy₀ | 1/Ω | excursion Δy₀/Ω | drift of r_x | drift of r_y | net (wall) | smallest gap | volume drift |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
-awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) {
-	printf "| %s | %s | %s | %.3g | %.3g | %s | %s | %s | %s |\n", $2, hname($4), $5, $7, $8, g($9, "%+.4f"),
-	       pm($10, $11), g($17, "%+.4f"), g($12, "%.3f")
-}' "$O"
+awk -F'\t' -v p="$P" "$H"'FNR == 1 { f++ } f == 1 { vd[$1] = $8; next } FNR > 1 && isp($1, p) {
+	printf "| %s | %s | %s | %.3g | %.3g | %s | %s | %s | %s | %s |\n", $2, hname($4), $5, $7, $8, g($9, "%+.4f"),
+	       pm($10, $11), g($17, "%+.4f"), g($12, "%.3f"), ($1 in vd) ? vd[$1] : "–"
+}' "$C" "$O"
 cat <<EOF
 
 **Threshold amplitude.**  Per Ca, height and offset: the largest amplitude whose drift

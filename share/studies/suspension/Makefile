@@ -37,9 +37,13 @@ PER      ?= 10
 CASES    ?= $(foreach n,8 16 32,$(foreach s,1 2 3 4,sus_bodies$(n)_seed$(s)_ca$(CA)_om$(OM)_p$(P)_n$(PER))) \
             $(foreach s,1 2,sus_bodies8_seed$(s)_ca$(CA)_om$(OM)_p12_n$(PER))
 else
+# Three periods (two after the transient) for N = 8, two for N = 16: what fits the
+# 30 minutes of make -j2 on the 2-core machine (one period of 16 capsules at p = 8 is
+# 160 s of CPU, doc/PERFORMANCE.md, and --estimate adds a quarter).
 P        ?= 8
-PER      ?= 4
-CASES    ?= $(foreach s,1 2 3,sus_bodies8_seed$(s)_ca$(CA)_om$(OM)_p$(P)_n$(PER)) sus_bodies16_seed1_ca$(CA)_om$(OM)_p$(P)_n$(PER)
+PER      ?= 3
+PER16    ?= 2
+CASES    ?= $(foreach s,1 2 3,sus_bodies8_seed$(s)_ca$(CA)_om$(OM)_p$(P)_n$(PER)) sus_bodies16_seed1_ca$(CA)_om$(OM)_p$(P)_n$(PER16)
 endif
 RESULTS  ?= results-$(SET)
 # The single capsule's U_lat(H): the paper study's table (its quick set: p = 8, tol

@@ -36,13 +36,14 @@ paper study's quick results, \`share/studies/paper/results-quick/by-height.tsv\`
 same p, tolerance, periods and window, interpolated between H = 1.5, 2, 3 as a power
 law, extended beyond by the end segments' laws).  "ratio" is the mean over the
 capsules of U_lat/U_lat,single, with its spread (sd) and its standard error over the
-capsules; "bar" is the capsules' mean \`--estimate\` bar of U_lat.
+capsules; "bar" is the capsules' mean \`--estimate\` bar of U_lat; "ratio of the means"
+the capsules' mean lift over the single capsule's mean at their heights.
 
-| N | seed | ratio (mean) | sd | s.e. | mean U_lat | bar | single U_lat at their heights | mean h₀ |
-| --- | --- | --- | --- | --- | --- | --- | --- | --- |
+| N | seed | ratio (mean) | sd | s.e. | mean U_lat | bar | single U_lat at their heights | ratio of the means | mean h₀ |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
-awk -F'\t' "$H"'NR > 1 { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $3, g($4, "%.3f"), g($5, "%.2f"), g($6, "%.2f"),
-	g($7, "%.5f"), g($8, "%.1e"), g($9, "%.5f"), g($10, "%.2f") }' "$C"
+awk -F'\t' "$H"'NR > 1 { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $3, g($4, "%.3f"), g($5, "%.2f"), g($6, "%.2f"),
+	g($7, "%.5f"), g($8, "%.1e"), g($9, "%.5f"), ($9 ~ /nan/ || $9 == 0) ? "–" : sprintf("%.3f", $7 / $9), g($10, "%.2f") }' "$C"
 awk -F'\t' 'NR > 1 && $9 !~ /nan/ { n++; s += $9; q += $9 * $9; if ($9 < 0) neg++ }
 END { if (n) printf "\nOver all %d capsules: U_lat/U_lat,single = %.3f on average (sd %.2f); %d of them move towards the wall (U_lat < 0).\n", n, s / n, sqrt((q - s * s / n) / (n > 1 ? n - 1 : 1)), neg }' "$B"
 cat <<EOF
