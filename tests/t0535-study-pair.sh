@@ -23,14 +23,19 @@ S=$top/share/studies
 TOOLS="SHCAP_BIN=$BIN"
 
 # ---- the pair study ----
-pcases="duo_ca0.3_om0_hinf_dy1_x3_p6 duo_ca0.3_om0_h3_dy1_x3_p6 one_ca0.3_om0_h2.5_p6_te10 one_ca0.3_om0_h3.5_p6_te10 duo_ca0.3_om1_hinf_dy1.5_x3_p6_n2"
-# X = 3 and DYS = 1: the steady pass ends at t = 2X/DY + 4 = 10, the lone runs too
+pcases="duo_ca0.3_om0_hinf_dy1_x3_p6 duo_ca0.3_om0_h3_dy1_x3_p6 one_ca0.3_om0_h2.5_p6_te10 one_ca0.3_om0_h3.5_p6_te10 duo_ca0.3_om1_hinf_dy1.5_x3_p6_n2 duo_ca0.3_om0_hinf_dy1_x3_p6_st1.05"
+# X = 3 and DYS = 1: the steady passes end at t = 2X/DY + 4 = 10, the lone runs too (st1.05:
+# the pair inflated by 5 %)
 if $MAKE -s -C "$S/pair" $TOOLS OUT="$T/pout" RESULTS="$T/pres" X=3 DYS=1 NPER=2 CASES="$pcases" runs tables \
-	>make.out 2>&1; then ok "pair: make runs tables on five tiny cases"
-else nok "pair: make runs tables on five tiny cases" "$(tail -n 20 make.out)"; fi
+	>make.out 2>&1; then ok "pair: make runs tables on six tiny cases"
+else nok "pair: make runs tables on six tiny cases" "$(tail -n 20 make.out)"; fi
 st=$T/pres/steady.tsv os=$T/pres/oscillating.tsv
-check "pair: steady.tsv has the two passes, oscillating.tsv the oscillating pair" \
-	sh -c "[ \$(wc -l < '$st') -eq 3 ] && [ \$(wc -l < '$os') -eq 2 ]"
+check "pair: steady.tsv has the three passes, oscillating.tsv the oscillating pair" \
+	sh -c "[ \$(wc -l < '$st') -eq 4 ] && [ \$(wc -l < '$os') -eq 2 ]"
+# the prestressed pair (key st1.05): inflated spheres, volume 4 pi 1.05^3 / 3
+v=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next } { print $h["volume"]; exit }' "$T/pout/tsv/duo_ca0.3_om0_hinf_dy1_x3_p6_st1.05.tsv")
+near "$v" "$(awk 'BEGIN { printf "%.12g", 4 * atan2(0, -1) * 1.05 ^ 3 / 3 }')" 1e-9
+report $? "pair: the key st1.05 inflates both capsules by 5 % (their initial volume)"
 
 # a column of the row CASE of a table, by the header's name
 col() { awk -F'\t' -v k="$3" -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next } $1 == c { print $h[k] }' "$1"; }
@@ -82,11 +87,11 @@ check "pair: its error bar is there (--estimate)" sh -c "awk -v e='$(col "$os" $
 sh "$S/pair/report.sh" "$T/pres" "p = 6" 6 12 > report.md 2>log
 report $? "pair: report.sh writes the report"
 check "pair: the report has the steady rows (unbounded and H = 3)" \
-	sh -c "grep -q '^| 0.3 | unbounded | 1 | ' report.md && grep -q '^| 0.3 | H = 3 | 1 | ' report.md"
+	sh -c "grep -q '^| 0.3 | 1 | unbounded | 1 | ' report.md && grep -q '^| 0.3 | 1 | H = 3 | 1 | ' report.md && grep -q '^| 0.3 | 1.05 | unbounded | 1 | ' report.md"
 check "pair: the report has the oscillating row and its threshold line" \
-	sh -c "grep -q '^| 0.3 | unbounded | 1.5 | 1 | 1.5 | ' report.md && grep -q '^- Ca 0.3, unbounded, Δy₀ = 1.5: ' report.md"
-check "pair: the cost table has a CPU time for each of the five runs" \
-	sh -c "[ \$(awk -F'\t' 'NR > 1 && \$6 > 0' '$T/pres/cost.tsv' | wc -l) -eq 5 ] && grep -q '^5 runs, ' report.md"
+	sh -c "grep -q '^| 0.3 | 1 | unbounded | 1.5 | 1 | 1.5 | ' report.md && grep -q '^- Ca 0.3, unbounded, Δy₀ = 1.5, inflation 1: ' report.md"
+check "pair: the cost table has a CPU time for each of the six runs" \
+	sh -c "[ \$(awk -F'\t' 'NR > 1 && \$6 > 0' '$T/pres/cost.tsv' | wc -l) -eq 6 ] && grep -q '^6 runs, ' report.md"
 
 # ---- the suspension study ----
 # a single capsule's table made for the test: U_lat = 0.01 (2/h)^2, dN = 0.5 (2/h)

@@ -14,7 +14,7 @@
 # so the relative position r = x_c(2) - x_c(1) starts at (-X, DY, 0) and the shear
 # carries body 2 over body 1.  A case is
 #
-#     duo_caCA_omOM_hH_dyDY_xX_pP[_nN][_tolE][_vdV][_lamL]   a pair
+#     duo_caCA_omOM_hH_dyDY_xX_pP[_nN][_tolE][_vdV][_stS][_lamL]   a pair (stS: inflated by S)
 #     one_caCA_omOM_hH_pP_(teT|nN)[_tolE][_vdV][_lamL]        one capsule alone at height H, the
 #                                                  wall's own lift without the pair
 #
@@ -76,6 +76,17 @@ CAS_OSC  ?= 0.05 0.15
 LOOSE    ?= $(RIGID) 0.05
 VD       ?= 0.03
 NO_ONE   ?= $(RIGID)
+# That loss is the compression wrinkling of an unstressed capsule at small Ca in shear
+# (a lone capsule at Ca 0.05, H = 2.25, steady shear, loses 3 % by t = 10 at p = 8),
+# the instability Lac et al. avoided by prestressing their capsules with an inflation:
+# the same pairs inflated by 5 % (shcap-mesh --shape ellipsoid:S,S,S over the unit
+# reference sphere; the name's key st) keep their volume (Ca 0.05, offset 1.5: 3.2e-4
+# over the pass; the lone capsule 4.0e-4 by t = 10, top degrees 2e-9 against 1e-4).
+# Unbounded, as Lac et al.: steady over PRE_CAS, oscillating over PRE_CAS_OSC, PRE_OMS.
+PRE      ?= 1.05
+PRE_CAS  ?= 0.02 0.05 0.15 0.3
+PRE_CAS_OSC ?= 0.02 0.15
+PRE_OMS  ?= 0.3333 0.1667
 OMS      ?= 1.6667 0.6667 0.3333 0.1667
 HS_OSC   ?= inf 2
 DYS_OSC  ?= 1.5
@@ -94,7 +105,9 @@ RESULTS  ?= results-$(SET)
 # at p = 12), so the quick set's offsets are 0.5 and 1.5 (steady) and 1.5 (oscillating).
 RIGID    ?= 0.02
 TOL_RIGID ?= 1e-5
-# the name's keys of a Ca: tol for the rigid limit; lambda, only off 1
+# the name's keys of a Ca: tol for the rigid limit (tolp without vd: the prestressed
+# ones need no looser bound); lambda, only off 1
+tolp     = $(if $(filter $(RIGID),$(1)),$(if $(filter-out $(TOL),$(TOL_RIGID)),_tol$(TOL_RIGID)))
 tolk     = $(if $(filter $(RIGID),$(1)),$(if $(filter-out $(TOL),$(TOL_RIGID)),_tol$(TOL_RIGID)))$(if $(filter $(LOOSE),$(1)),_vd$(VD))
 lam      = $(if $(filter-out 1,$(1)),_lam$(1))
 # $(call te,DY): the end of a steady pass, 2X/DY + 4
@@ -115,18 +128,22 @@ PAIRS_O  = $(foreach l,$(LAMS),$(foreach h,$(HS_OSC),$(foreach d,$(DYS_OSC),$(fo
 ONES_O   = $(sort $(foreach l,$(LAMS),$(foreach h,$(filter-out inf,$(HS_OSC)),$(foreach d,$(DYS_OSC),$(foreach w,$(OMS),$(foreach c,$(filter-out $(NO_ONE),$(CAS_OSC)),\
              one_ca$(c)_om$(w)_h$(call h_lo,$(h),$(d))_p$(P)_n$(NPER)$(call tolk,$(c))$(call lam,$(l)) \
              one_ca$(c)_om$(w)_h$(call h_hi,$(h),$(d))_p$(P)_n$(NPER)$(call tolk,$(c))$(call lam,$(l))))))))
+PAIRS_P  = $(if $(PRE),$(foreach d,$(DYS),$(foreach c,$(PRE_CAS),duo_ca$(c)_om0_hinf_dy$(d)_x$(X)_p$(P)$(call tolp,$(c))_st$(PRE))) \
+           $(foreach d,$(DYS_OSC),$(foreach w,$(PRE_OMS),$(foreach c,$(PRE_CAS_OSC),\
+             duo_ca$(c)_om$(w)_hinf_dy$(d)_x$(X_OSC)_p$(P)_n$(NPER)$(call tolp,$(c))_st$(PRE)))))
 # the degree check: a few pairs again at P_CHECK (their name's p says which)
 PAIRS_C  = $(foreach c,$(CHECKS),$(patsubst %_x5,%_x5_p$(P_CHECK),$(patsubst %_x3_n$(NPER),%_x3_p$(P_CHECK)_n$(NPER),$(c)))) \
            $(foreach c,$(CHECKS),$(patsubst %_x5,%_x5_p$(P),$(patsubst %_x3_n$(NPER),%_x3_p$(P)_n$(NPER),$(c))))
 # (in this order: the pairs, their lone capsules, then the degree check)
-CASES    = $(PAIRS_S) $(PAIRS_O) $(ONES_S) $(ONES_O) $(filter-out $(PAIRS_S) $(PAIRS_O),$(PAIRS_C))
+CASES    = $(PAIRS_S) $(PAIRS_O) $(ONES_S) $(ONES_O) $(filter-out $(PAIRS_S) $(PAIRS_O),$(PAIRS_C)) $(PAIRS_P)
 
 comma := ,
 # shcap-mesh of a case: a pair by two --at, a lone capsule by its height
 duo_mesh = $(shell awk -v h=$(call kv,h,$(1)) -v d=$(call kv,dy,$(1)) -v x=$(call kv,x,$(1)) 'BEGIN { \
              if (h == "inf") h = 5; \
              printf "--at %g,%g,0 --at %g,%g,0", x / 2, h - d / 2, -x / 2, h + d / 2 }')
-mesh_of  = -p $(call kv,p,$(1)) $(if $(filter duo,$(firstword $(subst _, ,$(1)))),$(call duo_mesh,$(1)),--height $(call kv,h,$(1)))
+mesh_of  = -p $(call kv,p,$(1)) $(if $(filter duo,$(firstword $(subst _, ,$(1)))),$(call duo_mesh,$(1)),--height $(call kv,h,$(1))) \
+  $(if $(call kv,st,$(1)),--shape ellipsoid:$(call kv,st,$(1))$(comma)$(call kv,st,$(1))$(comma)$(call kv,st,$(1)))
 # shcap-step of a case
 step_of  = --ca $(call kv,ca,$(1)) \
   $(if $(filter 0,$(call kv,om,$(1))),--t-end $(or $(call kv,te,$(1)),$(call te,$(call kv,dy,$(1)))) --dt-out 0.25,\
@@ -207,7 +224,7 @@ $(RESULTS)/offset-ca.png: $(RESULTS)/steady.tsv $(HERE)/offset.gp | check-gnuplo
 	@$(GNUPLOT) -e "tsv='$<'; p='$(P)'; hs='$(HS)'; dys='$(DYS)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(HERE)/offset.gp
 	@echo "wrote $@"
 $(RESULTS)/drift-amplitude.png: $(RESULTS)/oscillating.tsv $(HERE)/drift.gp | check-gnuplot
-	@$(GNUPLOT) -e "tsv='$<'; p='$(P)'; cas='$(CAS_OSC)'; dys='$(DYS_OSC)'; h1='$(firstword $(sort $(filter-out inf,$(HS_OSC))))'; \
+	@$(GNUPLOT) -e "tsv='$<'; p='$(P)'; cas='$(CAS_OSC)'; pcas='$(if $(PRE),$(PRE_CAS_OSC))'; dys='$(DYS_OSC)'; h1='$(firstword $(sort $(filter-out inf,$(HS_OSC))))'; \
 	  out='$@'; style='$(GPDIR)/shcap.gp'" $(HERE)/drift.gp
 	@echo "wrote $@"
 

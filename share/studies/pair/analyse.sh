@@ -3,7 +3,7 @@
 # and RESULTS/oscillating.tsv, one line per pair case (duo_...) whose moments table
 # OUT/tsv/CASE.tsv is there (pair.awk says what each column is).  Near the wall each
 # pair is read with the tables of its two lone capsules (one_..., the heights of body 1
-# and 2, the same Ca, Omega, p, tol and vd keys and lambda; the steady ones run to TE_ONE), which are
+# and 2, the same Ca, Omega, p, tol, vd and st keys and lambda; the steady ones run to TE_ONE), which are
 # nan when missing.
 set -eu
 [ $# -ge 4 ] || { echo "usage: analyse.sh OUT RESULTS TE_ONE NPER CASE..." >&2; exit 2; }
@@ -19,7 +19,7 @@ for c in "$@"; do
 	[ -f "$out/tsv/$c.tsv" ] || continue
 	ca=$(kv ca "$c") om=$(kv om "$c") h=$(kv h "$c") dy=$(kv dy "$c") p=$(kv p "$c")
 	lam=$(echo "$c" | sed -n 's/.*\(_lam[0-9.]*\)$/\1/p')
-	tk=$(echo "$c" | sed -n 's/.*\(_tol[0-9.e-]*\).*/\1/p')$(echo "$c" | sed -n 's/.*\(_vd[0-9.]*\).*/\1/p')
+	tk=$(echo "$c" | sed -n 's/.*\(_tol[0-9.e-]*\).*/\1/p')$(echo "$c" | sed -n 's/.*\(_vd[0-9.]*\).*/\1/p')$(echo "$c" | sed -n 's/.*\(_st[0-9.]*\).*/\1/p')
 	l1=/dev/null l2=/dev/null
 	if [ "$h" != inf ]; then
 		lo=$(awk -v h="$h" -v d="$dy" 'BEGIN { printf "%g", h - d / 2 }')

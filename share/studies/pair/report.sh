@@ -20,6 +20,8 @@ function g(x, f) { return x == "" || x ~ /nan/ ? "–" : sprintf(f, x) }
 function isp(s, p) { return index(s "_", "_p" p "_") > 0 }
 function hname(h) { return h == "inf" ? "unbounded" : "H = " h }
 function abs(x) { return x < 0 ? -x : x }
+# the inflation S of a prestressed case (name key st), 1 for an unstressed one
+function st(c,    m) { return match(c, /_st[0-9.]+/) ? substr(c, RSTART + 3, RLENGTH - 3) : 1 }
 '
 cat <<EOF
 # Two capsules passing each other: steady and oscillating shear (issue 22)
@@ -44,11 +46,11 @@ relaxing.  Near the wall each body's displacement at t\* is given less that of a
 capsule alone from the same height over the same time (the wall's own lift): "pair's
 share, body 1 / body 2".
 
-| Ca | height | Δy₀ | shift | r_y(end) (r_x) | smallest gap | pair's share, body 1 / body 2 | volume drift |
-| --- | --- | --- | --- | --- | --- | --- | --- |
+| Ca | inflation | height | Δy₀ | shift | r_y(end) (r_x) | smallest gap | pair's share, body 1 / body 2 | volume drift |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
 awk -F'\t' -v p="$P" "$H"'FNR == 1 { f++ } f == 1 { vd[$1] = $8; next } FNR > 1 && isp($1, p) {
-	printf "| %s | %s | %s | %s | %s (%s) | %s | %s | %s |\n", $2, hname($3), $4, pm($9, $10), g($11, "%.4f"), g($12, "%.1f"),
+	printf "| %s | %s | %s | %s | %s | %s (%s) | %s | %s | %s |\n", $2, st($1), hname($3), $4, pm($9, $10), g($11, "%.4f"), g($12, "%.1f"),
 	       g($14, "%.3f"), ($20 ~ /nan/) ? "–" : sprintf("%+.4f / %+.4f ± %.1g", $20, $21, $17), ($1 in vd) ? vd[$1] : "–"
 }' "$C" "$S"
 cat <<EOF
@@ -58,15 +60,15 @@ exact 0 of rigid spheres:
 
 EOF
 awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) && $2 == 0.02 {
-	printf "- %s, Δy₀ = %s: shift %s\n", hname($3), $4, pm($9, $10); n++
+	printf "- %s, Δy₀ = %s, inflation %s: shift %s\n", hname($3), $4, st($1), pm($9, $10); n++
 }
 END { if (!n) print "- no near-rigid pass finished at this degree (the runs that stopped, and why, are listed at the end)." }' "$S"
-awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) { k = $3 SUBSEP $4; s[k, $2] = $9; e[k, $2] = $10; if (!(k in seen)) { seen[k] = 1; o[++n] = k } }
+awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) { k = $3 SUBSEP $4 SUBSEP st($1); s[k, $2] = $9; e[k, $2] = $10; if (!(k in seen)) { seen[k] = 1; o[++n] = k } }
 END {
 	for (i = 1; i <= n; i++) {
 		split(o[i], w, SUBSEP)
 		if ((o[i], 0.02) in s && (o[i], 0.15) in s && s[o[i], 0.15] != 0)
-			printf "- %s, Δy₀ = %s: the near-rigid shift is %.1f %% of that at Ca = 0.15\n", hname(w[1]), w[2],
+			printf "- %s, Δy₀ = %s, inflation %s: the near-rigid shift is %.1f %% of that at Ca = 0.15\n", hname(w[1]), w[2], w[3],
 			       100 * s[o[i], 0.02] / s[o[i], 0.15]
 	}
 }' "$S"
@@ -115,11 +117,11 @@ its bar the sum of r_y's bars at the window's ends over the periods); near the w
 heights.  A rigid pair comes back exactly every period: its configuration is a
 function of the strain alone, which returns to zero (Stokes reversibility).
 
-| Ca | height | Δy₀ | 1/Ω | excursion Δy₀/Ω | drift of r_x | drift of r_y | net (wall) | smallest gap | volume drift |
-| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
+| Ca | inflation | height | Δy₀ | 1/Ω | excursion Δy₀/Ω | drift of r_x | drift of r_y | net (wall) | smallest gap | volume drift |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
 awk -F'\t' -v p="$P" "$H"'FNR == 1 { f++ } f == 1 { vd[$1] = $8; next } FNR > 1 && isp($1, p) {
-	printf "| %s | %s | %s | %.3g | %.3g | %s | %s | %s | %s | %s |\n", $2, hname($4), $5, $7, $8, g($9, "%+.4f"),
+	printf "| %s | %s | %s | %s | %.3g | %.3g | %s | %s | %s | %s | %s |\n", $2, st($1), hname($4), $5, $7, $8, g($9, "%+.4f"),
 	       pm($10, $11), g($17, "%+.4f"), g($12, "%.3f"), ($1 in vd) ? vd[$1] : "–"
 }' "$C" "$O"
 cat <<EOF
@@ -130,7 +132,7 @@ is not:
 
 EOF
 awk -F'\t' -v p="$P" "$H"'NR > 1 && isp($1, p) {
-	k = $2 SUBSEP $4 SUBSEP $5; n[k]++; A[k, n[k]] = $7; D[k, n[k]] = ($17 !~ /nan/) ? $17 : $10; E[k, n[k]] = $11
+	k = $2 SUBSEP $4 SUBSEP $5 SUBSEP st($1); n[k]++; A[k, n[k]] = $7; D[k, n[k]] = ($17 !~ /nan/) ? $17 : $10; E[k, n[k]] = $11
 	if (!(k in seen)) { seen[k] = 1; o[++m] = k }
 }
 END {
@@ -148,7 +150,7 @@ END {
 			if (rev && hi == "–") lo = A[k, a]
 			if (!rev && hi == "–") hi = A[k, a]
 		}
-		printf "- Ca %s, %s, Δy₀ = %s: reversible up to 1/Ω = %s, not from %s (drift per period by amplitude:", w[1], hname(w[2]), w[3], lo, hi
+		printf "- Ca %s, %s, Δy₀ = %s, inflation %s: reversible up to 1/Ω = %s, not from %s (drift per period by amplitude:", w[1], hname(w[2]), w[3], w[4], lo, hi
 		for (a = 1; a <= n[k]; a++) printf " %.3g: %s;", A[k, a], pm(D[k, a], E[k, a])
 		printf ")\n"
 	}
