@@ -33,6 +33,7 @@ struct shcap_bie {
 	double *v, *bv;       /* 3 x nc: the last solution of the deflated equation, its b */
 	int have_v;
 	int hold;             /* keep v, bv as they are (shcap_bie_hold_start) */
+	int one_step;         /* solve by one preconditioned correction (shcap_bie_precondition) */
 	/* shcap_bie_precondition: the dense deflated operator, LU-factorised, and scratch */
 	double *M;
 	gsl_matrix_view lu;
@@ -266,7 +267,7 @@ static int psolve(void *data, N_Vector rr, N_Vector zz, sunrealtype tol, int lr)
 	return gsl_linalg_LU_solve(&e->lu.matrix, e->perm, &r.vector, &z.vector) ? -1 : 0;
 }
 
-int shcap_bie_precondition(shcap_bie *e)
+int shcap_bie_precondition(shcap_bie *e, int one_step)
 {
 	const size_t n = 3 * e->nc;
 	double *v, *z;
@@ -276,6 +277,7 @@ int shcap_bie_precondition(shcap_bie *e)
 		return shcap_error(SHCAP_EINVAL, "no surface to precondition at: solve first");
 	if (e->M)
 		return 0;
+	e->one_step = one_step != 0;
 	e->M = malloc((n * n + 2 * n) * sizeof *e->M);
 	e->perm = gsl_permutation_alloc(n);
 	if (!e->M || !e->perm)
@@ -300,8 +302,31 @@ int shcap_bie_precondition(shcap_bie *e)
 	if (st) {
 		free(e->M), e->M = NULL;
 		gsl_permutation_free(e->perm), e->perm = NULL;
+		e->one_step = 0;
 	}
 	return st;
+}
+
+/* x <- x + M0⁻¹ (rhs − A x), the one step of shcap_bie_precondition's one_step: on a
+ * surface ε from M0's, M0 − A is O(ε) and the residual of the first guess is O(ε), so
+ * the step leaves an error of O(ε²) where GMRES would spend a second application of A
+ * to find it. */
+static int correct_once(shcap_bie *e, const double *rhs, double *x)
+{
+	const size_t n = 3 * e->nc;
+	double *r = e->M + n * n, *z = r + n;
+	int st;
+
+	if ((st = deflated(e, x, r)))
+		return st;
+	for (size_t i = 0; i < n; i++)
+		r[i] = rhs[i] - r[i];
+	gsl_vector_view rv = gsl_vector_view_array(r, n), zv = gsl_vector_view_array(z, n);
+	if (gsl_linalg_LU_solve(&e->lu.matrix, e->perm, &rv.vector, &zv.vector))
+		return shcap_error(SHCAP_ENUMERIC, "the preconditioner's LU solve failed");
+	for (size_t i = 0; i < n; i++)
+		x[i] += z[i];
+	return 0;
 }
 
 int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const double *ndS,
@@ -337,8 +362,14 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 	for (size_t i = 0; i < 3 * nc; i++)
 		xnorm += x[i] * x[i];
 	delta = fmax(fmax(tol * bnorm, 1e-12 * sqrt(xnorm)), 1e-20);
-	r = SUNLinSolSolve(e->ls, NULL, e->x, e->rhs, delta);
-	it = SUNLinSolNumIters(e->ls);
+	if (e->one_step) {
+		if ((st = correct_once(e, rhs, x)))
+			return st;
+		r = SUNLS_SUCCESS, it = 1;
+	} else {
+		r = SUNLinSolSolve(e->ls, NULL, e->x, e->rhs, delta);
+		it = SUNLinSolNumIters(e->ls);
+	}
 	e->solves++, e->iters += it;
 	if (it > e->most)
 		e->most = it;

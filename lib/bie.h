@@ -46,8 +46,13 @@ void shcap_bie_hold_start(shcap_bie *e, int on);
  * layer and 3 (p+1)^2 x 3 (p+1)^2 doubles, for many solves on surfaces close to that
  * one (the columns of a dense operator, denseop.c), which then take an iteration or two
  * instead of several. Once: a second call keeps the first preconditioner. Returns 0,
- * SHCAP_EINVAL before any solve, SHCAP_ENOMEM, SHCAP_ENUMERIC (a singular operator). */
-int shcap_bie_precondition(shcap_bie *e);
+ * SHCAP_EINVAL before any solve, SHCAP_ENOMEM, SHCAP_ENUMERIC (a singular operator).
+ * one_step != 0: each later solve is instead one preconditioned correction of its first
+ * guess x0, x = x0 + M0⁻¹ (b − A x0), one application of the double layer and no
+ * residual test: for a surface ε from the preconditioner's (and a first guess held at
+ * its solution, shcap_bie_hold_start) the error is O(ε²), below the O(ε) of the forward
+ * differences that want it (denseop.c, ε = 1e-7); not for anything farther away. */
+int shcap_bie_precondition(shcap_bie *e, int one_step);
 
 /* Iterations so far: solves, their total GMRES iterations, and the most in one solve. */
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest);

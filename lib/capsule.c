@@ -589,9 +589,9 @@ void shcap_capsule_hold_start(shcap_capsule *c, int on)
 		shcap_bie_hold_start(c->bie, on);
 }
 
-int shcap_capsule_precondition(shcap_capsule *c)
+int shcap_capsule_precondition(shcap_capsule *c, int one_step)
 {
-	return c->bie ? shcap_bie_precondition(c->bie) : 0;
+	return c->bie ? shcap_bie_precondition(c->bie, one_step) : 0;
 }
 
 void shcap_capsule_solve_iterations(const shcap_capsule *c, long *solves, long *total,

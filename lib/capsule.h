@@ -36,9 +36,11 @@ void shcap_capsule_hold_start(shcap_capsule *c, int on);
 /* With lambda != 1: precondition the later solves of that equation with its dense
  * operator on the surface of the last evaluation (3 (p+2)^2 double-layer applications
  * and an LU factorisation, once), for many evaluations of shapes close to that one (the
- * columns of the dense operator of a non-spherical reference). Returns 0 (and does
- * nothing for lambda = 1), or as shcap_bie_precondition. */
-int shcap_capsule_precondition(shcap_capsule *c);
+ * columns of the dense operator of a non-spherical reference); one_step != 0: those
+ * solves are one preconditioned correction each, for shapes within 1e-7 or so of that
+ * surface only (shcap_bie_precondition). Returns 0 (and does nothing for lambda = 1), or
+ * as shcap_bie_precondition. */
+int shcap_capsule_precondition(shcap_capsule *c, int one_step);
 /* The integral-equation solves so far, their GMRES iterations in all and the most in one
  * (all 0 for lambda = 1). */
 void shcap_capsule_solve_iterations(const shcap_capsule *c, long *solves, long *total,

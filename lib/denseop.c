@@ -77,10 +77,12 @@ static void measure_share(shcap_denseop *d, int p, int q, const double *ref,
 		st = shcap_capsule_elastic_motion(cap, x, v0);
 		shcap_capsule_hold_start(cap, 1);
 		/* lambda != 1: each column's equation differs from the reference's by O(eps),
-		 * so its dense operator, factorised once, leaves GMRES an iteration or two
-		 * (measured: 6.7 a column without, p = 12 red cell, lambda 5) */
+		 * so its dense operator, factorised once, solves it in one correction of the
+		 * held first guess to O(eps^2): one application of the double layer a column
+		 * (GMRES took 6.7 without the preconditioner, p = 12 red cell, lambda 5, and
+		 * 2 with it: the one iteration and its residual) */
 		if (!st)
-			st = shcap_capsule_precondition(cap);
+			st = shcap_capsule_precondition(cap, 1);
 #pragma omp atomic
 		d->evals++;
 	}

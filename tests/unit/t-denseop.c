@@ -134,10 +134,11 @@ static void red_cell(void)
 	direction(p, d);
 	jacobian_fd(cap, m->ref, d, fd, n);
 	shcap_sphereop_apply(op, NULL, d, lin);
-	/* measured 3.9e-7 (6.5e-7 rotated): the forward differences of the columns and
-	 * the integral equation's 1e-11 over their step 1e-7 (preconditioned, its GMRES
-	 * ends further below that; 2.1e-6 without, 8.8e-6 with each column started from
-	 * the one before); 2e-6 is 3 times the larger */
+	/* measured 4.1e-7 (7.3e-7 rotated): the forward differences of the columns, each
+	 * column's equation solved by one preconditioned correction (bie.h: its O(eps^2)
+	 * error; 3.9e-7 and 6.5e-7 with GMRES to 1e-11, 2.1e-6 without the preconditioner,
+	 * 8.8e-6 with each column started from the one before); 2e-6 is 3 times the
+	 * larger */
 	ok_abs(rel_diff(lin, fd, n), 0, 2e-6, "L d equals the solver's Jacobian (central "
 	       "differences) in a random direction");
 	/* solve inverts I - h L */
@@ -187,7 +188,8 @@ static void threads_and_preconditioner(void)
 	if (!ok(shcap_mesh_build(&spec, &m) == 0, "red cell, p = 5: mesh"))
 		return;
 	size_t n = 3 * shcap_sht_ncoef(p);
-	double *d = malloc(5 * n * sizeof *d), *a = d + n, *b = a + n, *x = b + n, *v = x + n;
+	double *d = malloc(6 * n * sizeof *d), *a = d + n, *b = a + n, *x = b + n, *v = x + n;
+	double *c = v + n;
 	shcap_denseop *one, *two;
 	int before = 1;
 #ifdef _OPENMP
@@ -217,13 +219,14 @@ static void threads_and_preconditioner(void)
 	/* a perturbed shape on a plain capsule and on a held, preconditioned one */
 	shcap_capsule *plain = shcap_capsule_alloc(p, q, m->ref, &sc);
 	shcap_capsule *pre = shcap_capsule_alloc(p, q, m->ref, &sc);
+	shcap_capsule *once = shcap_capsule_alloc(p, q, m->ref, &sc);
 	long s0, s1, it0, it1, it2;
 	int most;
 	shcap_capsule_set_solve_tol(plain, 1e-11), shcap_capsule_set_solve_tol(pre, 1e-11);
 	shcap_capsule_elastic_motion(pre, m->ref, v);
 	shcap_capsule_hold_start(pre, 1);
-	ok(shcap_capsule_precondition(pre) == 0, "preconditioner at the reference");
-	ok(shcap_capsule_precondition(plain) != 0, "no preconditioner before a solve (%s)",
+	ok(shcap_capsule_precondition(pre, 0) == 0, "preconditioner at the reference");
+	ok(shcap_capsule_precondition(plain, 0) != 0, "no preconditioner before a solve (%s)",
 	   shcap_errmsg());
 	direction(p, d);
 	for (size_t i = 0; i < n; i++)
@@ -237,6 +240,21 @@ static void threads_and_preconditioner(void)
 	ok_abs(rel_diff(a, b, n), 0, 2e-11, "preconditioned: the same velocity as without");
 	/* measured 1 (the plain capsule, from its first guess: 12) */
 	ok(it1 - it0 <= 2, "in %ld GMRES iterations (without: %ld)", it1 - it0, it2);
+	/* one correction instead of GMRES (the dense operator's columns), against the
+	 * preconditioned GMRES to 1e-11 (a): its error is O(eps^2) of the velocity, eps =
+	 * 1e-7 the step, and O(eps) of the column, the velocity's change a - v. Measured:
+	 * 1.1e-14 of the velocity, 2.7e-9 of the change; bounds 4-5x that */
+	shcap_capsule_elastic_motion(once, m->ref, v);
+	shcap_capsule_hold_start(once, 1);
+	ok(shcap_capsule_precondition(once, 1) == 0, "one-step preconditioner at the reference");
+	shcap_capsule_elastic_motion(once, x, c);
+	double dv = 0, dn = 0, an = 0;
+	for (size_t i = 0; i < n; i++)
+		dv = fmax(dv, fabs(c[i] - a[i])), dn = fmax(dn, fabs(a[i] - v[i])),
+		an = fmax(an, fabs(a[i]));
+	ok_abs(dv / an, 0, 5e-14, "one correction: the velocity of the perturbed shape");
+	ok_abs(dv / dn, 0, 1e-8, "one correction: the change of the velocity (the column)");
+	shcap_capsule_free(once);
 	shcap_capsule_free(plain);
 	shcap_capsule_free(pre);
 	shcap_denseop_free(one);

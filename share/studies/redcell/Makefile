@@ -17,7 +17,9 @@
 #       lying flat on the wall) with KB = 0.01, Skalak C = 1, in the paper's shear
 #       (Omega = 5/3, H = 2), against sph_caCA_lamL_pP_nN, the sphere with the same
 #       membrane (lambda = 1 and 5); p = 12 and 16, tol 1e-4 (the paper study's quick
-#       set), N = 3 periods, the first skipped by shcap-lag.
+#       set), N = 3 periods, the first skipped by shcap-lag. The red cell's dense operator
+#       is measured once for each p and lambda (out/op/rbc_lamL_pP.h5, shcap-step
+#       --operator) and read by the runs of every Ca.
 #
 # Runs go to out/run/NAME.h5 (not in git); the small results to results/.
 
@@ -87,10 +89,24 @@ endef
 $(OUT)/run/wr_%.h5: | $(TOOLS)
 	$(call run,wr_$*,-p $(call kv,p,$*) -u 3 --height 1.2,--ca $(call kv,ca,$*) --omega $(OM) \
 	  --t-end $(call kv,te,$*) --dt-out 0.1 --tol 1e-5 --method imex4 --quad-tol 0 --bending $(call kv,kb,$*))
-rbc_step = --ca $(call kv,ca,$(1)) --omega $(OM) --periods $(call kv,n,$(1)) --tol $(TOL_RBC) \
-  --method imex4 $(LAW) --lambda $(call kv,lam,$(1)) --bending $(KB)
+rbc_scene = --ca $(call kv,ca,$(1)) --omega $(OM) --tol $(TOL_RBC) --method imex4 $(LAW) \
+  --lambda $(call kv,lam,$(1)) --bending $(KB)
+rbc_step = $(call rbc_scene,$(1)) --periods $(call kv,n,$(1))
+rbc_mesh = -p $(call kv,p,$(1)) --height 2 --shape rbc --reference initial
+# The dense operator of the red cell's reference (shcap-step(1), --operator): measured
+# once for each p and lambda, by a run of one step, and read by each Ca's run (scaled to
+# its Ca), which then starts at once instead of spending a third of a period's time on it.
+rbc_op = $(OUT)/op/rbc_lam$(call kv,lam,$(1))_p$(call kv,p,$(1)).h5
+$(OUT)/op/rbc_%.h5: | $(TOOLS)
+	@mkdir -p $(@D) $(OUT)/log
+	@echo "operator rbc_$*"
+	@$(MESH) -q $(call rbc_mesh,$*) | $(STEP) -q --threads $(THREADS) --t-end 1e-3 \
+	  $(call rbc_scene,ca0.15_$*) --operator $@ -o $(@D)/rbc_$*.run.h5 - \
+	  2> $(OUT)/log/op-rbc_$*.log || { cat $(OUT)/log/op-rbc_$*.log >&2; exit 1; }
+	@rm -f $(@D)/rbc_$*.run.h5
+$(foreach c,$(RBC),$(eval $(OUT)/run/$(c).h5: | $(call rbc_op,$(c))))
 $(OUT)/run/rbc_%.h5: | $(TOOLS)
-	$(call run,rbc_$*,-p $(call kv,p,$*) --height 2 --shape rbc --reference initial,$(call rbc_step,$*))
+	$(call run,rbc_$*,$(call rbc_mesh,$*),$(call rbc_step,$*) --operator $(call rbc_op,$*))
 $(OUT)/run/sph_%.h5: | $(TOOLS)
 	$(call run,sph_$*,-p $(call kv,p,$*) --height 2,$(call rbc_step,$*))
 
