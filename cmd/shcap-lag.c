@@ -12,8 +12,8 @@
 #include "tool.h"
 
 static const char usage[] =
-	"usage: shcap-lag [-hqV] [--skip-periods N | --auto [--tolerance TOL]] [--no-header]\n"
-	"                 [-o file] [file]\n";
+	"usage: shcap-lag [-hqV] [--skip-periods N | --auto [--tolerance TOL]]\n"
+	"                 [--deformation d_hat|d_rest|d_taylor] [--no-header] [-o file] [file]\n";
 
 static const char help[] =
 	"Analyse the /moments of a run (from shcap-moments): peak deformation index, phase\n"
@@ -30,6 +30,10 @@ static const char help[] =
 	"      --auto               detect the transient: it ends with the first period\n"
 	"                           whose peak D^ is within TOL of the next period's\n"
 	"      --tolerance=TOL      relative tolerance of --auto (default 0.01)\n"
+	"      --deformation=NAME   the peaks of this measure of shcap-moments: d_hat (default),\n"
+	"                           d_rest (from the rest shape: for a particle not spherical\n"
+	"                           at rest, such as a red cell), d_taylor; names the columns\n"
+	"                           NAME_peak and NAME_peak_err\n"
 	"      --no-header          print the line without the header\n"
 	"  -o, --output=FILE        also write FILE with group /lag and the input's groups\n"
 	"  -q, --quiet              do not say which transient was used\n"
@@ -38,13 +42,14 @@ static const char help[] =
 	"\n"
 	"FILE is the output of shcap-moments (default -, standard input).\n";
 
-enum { OPT_SKIP = 256, OPT_AUTO, OPT_TOL, OPT_NOHEADER };
+enum { OPT_SKIP = 256, OPT_AUTO, OPT_TOL, OPT_NOHEADER, OPT_DEFORMATION };
 
 static const struct option longopts[] = {
 	{ "skip-periods", required_argument, NULL, OPT_SKIP },
 	{ "auto", no_argument, NULL, OPT_AUTO },
 	{ "tolerance", required_argument, NULL, OPT_TOL },
 	{ "no-header", no_argument, NULL, OPT_NOHEADER },
+	{ "deformation", required_argument, NULL, OPT_DEFORMATION },
 	{ "output", required_argument, NULL, 'o' },
 	{ "quiet", no_argument, NULL, 'q' },
 	{ "help", no_argument, NULL, 'h' },
@@ -55,7 +60,7 @@ static const struct option longopts[] = {
 struct opts {
 	struct shcap_lag_params par;
 	int header, skip_given, tol_given;
-	const char *in, *out;
+	const char *in, *out, *measure;
 };
 
 static void parse(int argc, char **argv, struct opts *o)
@@ -74,6 +79,7 @@ static void parse(int argc, char **argv, struct opts *o)
 			o->tol_given = 1;
 			break;
 		case OPT_NOHEADER: o->header = 0; break;
+		case OPT_DEFORMATION: o->measure = optarg; break;
 		case 'o': o->out = optarg; break;
 		case 'q': tool_quiet = 1; break;
 		case 'h': tool_help(help);
@@ -89,6 +95,11 @@ static void parse(int argc, char **argv, struct opts *o)
 		tool_usage("--skip-periods and --auto exclude each other");
 	if (o->tol_given && !o->par.auto_skip)
 		tool_usage("--tolerance applies to --auto only");
+	char word[32];
+	snprintf(word, sizeof word, " %s ", o->measure);
+	if (strlen(o->measure) > 16 || !strstr(" " SHCAP_LAG_MEASURES " ", word) ||
+	    strchr(o->measure, ' '))
+		tool_usage("--deformation '%s': one of %s", o->measure, SHCAP_LAG_MEASURES);
 	if (o->out && !strcmp(o->out, "-"))
 		tool_usage("-o -: the table goes to standard output; name a file");
 }
@@ -122,10 +133,16 @@ static void print_line(int header, int body, const struct shcap_lag_input *in,
                        const struct shcap_lag_result *r, const struct shcap_lag_error *err,
                        const struct shcap_lag_pair *pair)
 {
-	if (header)
-		printf("%sca\tomega\theight\td_hat_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
-		       "%s%s\n", body ? "body\t" : "",
-		       err ? "\td_hat_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err" : "",
+	const char *m = in->measure;
+
+	if (header && err)
+		printf("%sca\tomega\theight\t%s_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
+		       "\t%s_peak_err\tphase_lag_err\tu_lat_mean_err\tdN_mean_err%s\n",
+		       body ? "body\t" : "", m, m,
+		       pair ? "\tpair_drift_x\tpair_drift_y\tpair_drift_z" : "");
+	else if (header)
+		printf("%sca\tomega\theight\t%s_peak\tphase_lag\tu_lat_mean\tdN_mean\tperiods_used"
+		       "%s\n", body ? "body\t" : "", m,
 		       pair ? "\tpair_drift_x\tpair_drift_y\tpair_drift_z" : "");
 	if (body)
 		printf("%d\t", body);
@@ -205,7 +222,7 @@ static void lag_bodies(const struct opts *o, shcap_h5 *f, const struct shcap_lag
 
 int main(int argc, char **argv)
 {
-	struct opts o = { { 0, 0, 1, SHCAP_LAG_TOL }, 1, 0, 0, "-", NULL };
+	struct opts o = { { 0, 0, 1, SHCAP_LAG_TOL }, 1, 0, 0, "-", NULL, "d_hat" };
 	struct shcap_lag_input in;
 	struct shcap_lag_result r;
 	struct shcap_lag_error err;
@@ -217,7 +234,7 @@ int main(int argc, char **argv)
 	f = tool_open(o.in);
 	if (o.out) /* before the work: an output that is the input is refused at once */
 		tool_check_output(o.out);
-	if ((st = shcap_lag_read(f, &in)))
+	if ((st = shcap_lag_read_measure(f, o.measure, &in)))
 		tool_die(st, shcap_h5_name(f), NULL);
 	o.par.omega = in.omega;
 	if (in.nbody > 1) {

@@ -513,9 +513,9 @@ static int read_height(shcap_h5 *f, const char *path, size_t n, double *h)
 	return st;
 }
 
-/* The n samples of the series of group g (g/t, d_hat, dN, centroid) into s, its arrays
- * in buf (4 n). */
-static int read_group(shcap_h5 *f, const char *g, size_t n, double *buf,
+/* The n samples of the series of group g (g/t, the measure m, dN, centroid) into s, its
+ * arrays in buf (4 n). */
+static int read_group(shcap_h5 *f, const char *g, const char *m, size_t n, double *buf,
                       struct shcap_lag_series *s)
 {
 	double *t = buf, *d = t + n, *dN = d + n, *h = dN + n;
@@ -523,7 +523,7 @@ static int read_group(shcap_h5 *f, const char *g, size_t n, double *buf,
 	int st;
 
 	snprintf(pt, sizeof pt, "%s/t", g);
-	snprintf(pd, sizeof pd, "%s/d_hat", g);
+	snprintf(pd, sizeof pd, "%s/%s", g, m);
 	snprintf(pN, sizeof pN, "%s/dN", g);
 	snprintf(pc, sizeof pc, "%s/centroid", g);
 	if ((st = read_1d(f, pt, n, t)) || (st = read_1d(f, pd, n, d)))
@@ -544,11 +544,11 @@ static void column(const double *v, size_t n, int nb, int k, int b, int c, doubl
 		out[i] = v[((size_t)i * nb + b) * k + c];
 }
 
-/* The series of the nb bodies of group g (g/t [n], d_hat and dN [n][nb], centroid
+/* The series of the nb bodies of group g (g/t [n], the measure m and dN [n][nb], centroid
  * [n][nb][3]) into s[nb], their arrays in buf (n + 3 n nb): t shared, then d_hat, dN
  * and height of each body. */
-static int read_group_bodies(shcap_h5 *f, const char *g, size_t n, int nb, double *buf,
-                             struct shcap_lag_series *s)
+static int read_group_bodies(shcap_h5 *f, const char *g, const char *m, size_t n, int nb,
+                             double *buf, struct shcap_lag_series *s)
 {
 	double *t = buf, *tmp = malloc(3 * n * nb * sizeof *tmp);
 	size_t d2[2] = { n, (size_t)nb }, d3[3] = { n, (size_t)nb, 3 };
@@ -558,7 +558,7 @@ static int read_group_bodies(shcap_h5 *f, const char *g, size_t n, int nb, doubl
 	if (!tmp)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
 	snprintf(pt, sizeof pt, "%s/t", g);
-	snprintf(pd, sizeof pd, "%s/d_hat", g);
+	snprintf(pd, sizeof pd, "%s/%s", g, m);
 	snprintf(pN, sizeof pN, "%s/dN", g);
 	snprintf(pc, sizeof pc, "%s/centroid", g);
 	hasN = shcap_h5_has(f, pN);
@@ -600,7 +600,7 @@ static int read_bodies(shcap_h5 *f, size_t n, struct shcap_lag_input *in)
 	in->body_time = in->body_space + nb;
 	rel = in->buf + (in->has_estimate ? 3 * G + n : G);
 	centre = rel + 3 * n;
-	if ((st = read_group_bodies(f, "/moments", n, nb, in->buf, in->body)))
+	if ((st = read_group_bodies(f, "/moments", in->measure, n, nb, in->buf, in->body)))
 		return st;
 	in->series = in->body[0];
 	if (nb == 2 && shcap_h5_has(f, "/moments/relative")) {
@@ -619,9 +619,9 @@ static int read_bodies(shcap_h5 *f, size_t n, struct shcap_lag_input *in)
 	in->height = in->heights[0];
 	if (!in->has_estimate)
 		return 0;
-	if ((st = read_group_bodies(f, "/moments/estimate/space", n, nb, in->buf + G,
+	if ((st = read_group_bodies(f, "/moments/estimate/space", in->measure, n, nb, in->buf + G,
 	                            in->body_space)) ||
-	    (st = read_group_bodies(f, "/moments/estimate/time", n, nb, in->buf + 2 * G,
+	    (st = read_group_bodies(f, "/moments/estimate/time", in->measure, n, nb, in->buf + 2 * G,
 	                            in->body_time)) ||
 	    (st = read_1d(f, "/moments/estimate/space_factor", n, in->buf + 3 * G)))
 		return st;
@@ -667,10 +667,10 @@ static int read_series(shcap_h5 *f, struct shcap_lag_input *in)
 		return read_bodies(f, n, in);
 	if (!(in->buf = malloc((in->has_estimate ? 13 : 4) * n * sizeof *in->buf)))
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu times", n);
-	if ((st = read_group(f, "/moments", n, in->buf, &in->series)) || !in->has_estimate)
+	if ((st = read_group(f, "/moments", in->measure, n, in->buf, &in->series)) || !in->has_estimate)
 		return st;
-	if ((st = read_group(f, "/moments/estimate/space", n, in->buf + 4 * n, &in->space)) ||
-	    (st = read_group(f, "/moments/estimate/time", n, in->buf + 8 * n, &in->time)) ||
+	if ((st = read_group(f, "/moments/estimate/space", in->measure, n, in->buf + 4 * n, &in->space)) ||
+	    (st = read_group(f, "/moments/estimate/time", in->measure, n, in->buf + 8 * n, &in->time)) ||
 	    (st = read_1d(f, "/moments/estimate/space_factor", n, in->buf + 12 * n)))
 		return st;
 	in->factor = in->buf + 12 * n;
@@ -695,9 +695,32 @@ static int refuse_relaxation(shcap_h5 *f)
 
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
 {
+	return shcap_lag_read_measure(f, "d_hat", in);
+}
+
+/* Is m one of the words of SHCAP_LAG_MEASURES? */
+static int known_measure(const char *m)
+{
+	const char *w = SHCAP_LAG_MEASURES;
+	size_t k = strlen(m);
+
+	for (; *w; w += strcspn(w, " "), w += *w == ' ')
+		if (k && k == strcspn(w, " ") && !strncmp(w, m, k))
+			return 1;
+	return 0;
+}
+
+int shcap_lag_read_measure(shcap_h5 *f, const char *measure, struct shcap_lag_input *in)
+{
+	char path[48];
 	int st;
 
 	memset(in, 0, sizeof *in);
+	if (!known_measure(measure))
+		return shcap_error(SHCAP_EINVAL, "no deformation measure '%s' (one of: %s)", measure,
+		                   SHCAP_LAG_MEASURES);
+	snprintf(in->measure, sizeof in->measure, "%s", measure);
+	snprintf(path, sizeof path, "/moments/%s", measure);
 	if (!shcap_h5_has(f, "/moments"))
 		return shcap_error(SHCAP_EFORMAT, "no group /moments (run shcap-moments first)");
 	if ((st = refuse_relaxation(f)))
@@ -708,6 +731,9 @@ int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
 	if (isnan(in->omega))
 		return shcap_error(SHCAP_EFORMAT, "no attribute omega in /moments or /scene: not "
 		                   "the moments of a run");
+	if (shcap_h5_has(f, "/moments/t") && !shcap_h5_has(f, path))
+		return shcap_error(SHCAP_EFORMAT, "no %s: the moments of another version of "
+		                   "shcap-moments", path);
 	if ((st = read_series(f, in)))
 		shcap_lag_input_free(in);
 	return st;
@@ -780,15 +806,16 @@ int shcap_lag_pair(const struct shcap_lag_input *in, const struct shcap_lag_resu
 	return 0;
 }
 
-/* L/peak_t, peak_d_hat, peak_lag: the peaks res averaged. */
+/* L/peak_t, peak_MEASURE, peak_lag: the peaks res averaged. */
 static int write_peaks(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
                        const struct shcap_lag_result *res, const char *L, shcap_h5 *out)
 {
 	size_t nh = 2 * (size_t)res->periods, k;
 	double *tp = malloc(3 * nh * sizeof *tp), *vp = tp + nh, *lag = vp + nh;
-	char path[64];
+	char path[64], vname[32];
 	int st, n;
 
+	snprintf(vname, sizeof vname, "peak_%s", in->measure);
 	if (!tp)
 		return shcap_error(SHCAP_ENOMEM, "no memory for %zu peaks", nh);
 	st = shcap_lag_peak_list(&in->series, par, res, tp, vp, lag, &n);
@@ -799,7 +826,7 @@ static int write_peaks(const struct shcap_lag_input *in, const struct shcap_lag_
 		st = shcap_h5_write_doubles(out, path, 1, &k, v, units);       \
 	}
 	W("peak_t", tp, "1/gamma_max");
-	W("peak_d_hat", vp, "1");
+	W(vname, vp, "1");
 	W("peak_lag", lag, "1");
 #undef W
 	free(tp);
@@ -822,13 +849,16 @@ static int copy_groups(shcap_h5 *f, shcap_h5 *out)
 static int write_results(const struct shcap_lag_input *in, const struct shcap_lag_params *par,
                          const struct shcap_lag_result *r, const char *L, shcap_h5 *out)
 {
+	char peak[32], max[32];
 	int st = shcap_h5_mkgroup(out, L);
 
+	snprintf(peak, sizeof peak, "%s_peak", in->measure);
+	snprintf(max, sizeof max, "%s_max", in->measure);
 	if (!st) st = shcap_h5_set_double(out, L, "ca", in->ca, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "omega", in->omega, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "height", in->height, "a");
-	if (!st) st = shcap_h5_set_double(out, L, "d_hat_peak", r->d_hat_peak, "1");
-	if (!st) st = shcap_h5_set_double(out, L, "d_hat_max", r->d_hat_max, "1");
+	if (!st) st = shcap_h5_set_double(out, L, peak, r->d_hat_peak, "1");
+	if (!st) st = shcap_h5_set_double(out, L, max, r->d_hat_max, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "phase_lag", r->phase_lag, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "u_lat_mean", r->u_lat_mean, "a*gamma_max");
 	if (!st) st = shcap_h5_set_double(out, L, "dN_mean", r->dN_mean, "1");
@@ -925,7 +955,7 @@ int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_
 	double F = 0;
 	int st;
 
-	*err = (struct shcap_lag_error){ NAN, NAN, NAN, NAN, NAN };
+	*err = (struct shcap_lag_error){ in->measure, NAN, NAN, NAN, NAN, NAN };
 	if (!in->has_estimate)
 		return shcap_error(SHCAP_EINVAL, "no /moments/estimate");
 	for (size_t i = 0; i < in->series.n; i++)
@@ -949,7 +979,11 @@ int shcap_lag_write_error(const struct shcap_lag_error *err, shcap_h5 *out)
 
 static int write_error_in(const struct shcap_lag_error *err, const char *L, shcap_h5 *out)
 {
-	int st = shcap_h5_set_double(out, L, "d_hat_peak_err", err->d_hat_peak, "1");
+	char name[32];
+	int st;
+
+	snprintf(name, sizeof name, "%s_peak_err", err->measure ? err->measure : "d_hat");
+	st = shcap_h5_set_double(out, L, name, err->d_hat_peak, "1");
 
 	if (!st) st = shcap_h5_set_double(out, L, "phase_lag_err", err->phase_lag, "1");
 	if (!st) st = shcap_h5_set_double(out, L, "u_lat_mean_err", err->u_lat_mean, "a*gamma_max");

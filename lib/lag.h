@@ -104,8 +104,16 @@ int shcap_lag_peak_list(const struct shcap_lag_series *s, const struct shcap_lag
 
 /* ---- files (shcap(5)): the /moments of shcap-moments in, the group /lag out ---- */
 
+/* The deformation measures a run's peaks may be taken of (shcap-moments' columns of
+ * those names): D^ (the default), the deformation from the rest shape, Taylor's D. */
+#define SHCAP_LAG_MEASURES "d_hat d_rest d_taylor"
+
 struct shcap_lag_input {
-	struct shcap_lag_series series; /* /moments/t, d_hat, dN and the y of centroid */
+	/* the deformation measure whose peaks are analysed (one of SHCAP_LAG_MEASURES): the
+	 * series' d_hat holds it, and the results written are named after it
+	 * (MEASURE_peak, MEASURE_max, peak_MEASURE, MEASURE_peak_err) */
+	char measure[16];
+	struct shcap_lag_series series; /* /moments/t, the measure, dN and the y of centroid */
 	double ca, omega;   /* /moments@ca, @omega, else those of /scene; ca NaN if neither */
 	double height;      /* /scene@height, else /mesh@height, else NaN */
 	/* the error estimate, /moments/estimate of a run of shcap-step --estimate: the
@@ -132,6 +140,9 @@ struct shcap_lag_input {
  * exists. Returns 0 or a status (SHCAP_EFORMAT without /moments or omega, or for a
  * wrong shape), in holding nothing to free. */
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in);
+/* The same with the deformation measure of that name in place of D^ (SHCAP_EINVAL for a
+ * name not in SHCAP_LAG_MEASURES, SHCAP_EFORMAT for a file without its series). */
+int shcap_lag_read_measure(shcap_h5 *f, const char *measure, struct shcap_lag_input *in);
 /* Free what shcap_lag_read() allocated (NULL-safe, idempotent). */
 void shcap_lag_input_free(struct shcap_lag_input *in);
 /* Body b (0 .. nbody-1) of in as an input of one body, for shcap_lag_analyse(),
@@ -169,6 +180,7 @@ int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
  * transient given), F the largest space factor over the outputs of the window
  * [t_start, t_end]. NaN where X is NaN. */
 struct shcap_lag_error {
+	const char *measure; /* the input's, naming MEASURE_peak_err (NULL: d_hat) */
 	double factor;      /* F, the largest space factor in the window */
 	double d_hat_peak, phase_lag, u_lat_mean, dN_mean; /* units of X */
 };

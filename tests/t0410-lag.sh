@@ -62,6 +62,23 @@ if [ -x "$TESTBIN/t-lag" ] && "$TESTBIN/t-lag" --write-moments osc.h5 1.66666666
 	exits_with 1 "too short: it ends at t = [0-9.]*, before the transient of 10 periods ends" \
 		shcap-lag --skip-periods 10 osc.h5 && ! grep -q -- "-[0-9]" log
 	report $? "a run that ends before the transient does: 'too short', said so, no negative count of periods"
+	# --deformation: the peaks of another series of /moments (d_rest = 0.02 + 0.1 cos^2
+	# with its peak 0.12 at lag 0.21), the columns and /lag named after it
+	shcap-lag -q --deformation d_rest -o rest.h5 osc.h5 >rest.tsv &&
+		test "$(head -n 1 rest.tsv)" = "$(printf '%s
+' "$header" | sed 's/d_hat_peak/d_rest_peak/')"
+	report $? "--deformation d_rest: exit 0, the column d_rest_peak"
+	near "$(tsv_col rest.tsv d_rest_peak)" 0.12 1e-6 && near "$(tsv_col rest.tsv phase_lag)" 0.21 1e-6
+	report $? "--deformation d_rest: its peak 0.12 and lag 0.21 to 1e-6 (not D^'s 0.25, 0.13)"
+	near "$(attr rest.h5 /lag/d_rest_peak)" 0.12 1e-6 && h5ls rest.h5/lag | grep -q "^peak_d_rest " &&
+		! h5dump -A -g /lag rest.h5 | grep -q '"d_hat_peak"'
+	report $? "--deformation d_rest -o: /lag@d_rest_peak and peak_d_rest, no d_hat_peak"
+	shcap-lag -q --deformation d_hat osc.h5 | cmp -s - osc.tsv
+	report $? "--deformation d_hat: the default's line"
+	exits_with 1 "no /moments/d_taylor" shcap-lag --deformation d_taylor osc.h5
+	report $? "--deformation d_taylor on moments without it: exit 1, naming the dataset"
+	exits_with 2 "deformation 'd_res': one of d_hat d_rest d_taylor" shcap-lag --deformation d_res osc.h5
+	report $? "--deformation d_res: exit 2, the choices listed"
 else
 	report 1 "synthetic moments: helper $TESTBIN/t-lag"
 fi
@@ -99,7 +116,7 @@ report $? "pipeline: one header and one line of finite numbers"
 
 if command -v mandoc >/dev/null 2>&1; then
 	mandoc_clean "$MAN/man1/shcap-lag.1" "shcap-lag.1: mandoc -Tlint -W warning clean"
-	synopsis_lists shcap-lag --skip-periods --auto --tolerance --no-header "-o file"
+	synopsis_lists shcap-lag --skip-periods --auto --tolerance --deformation --no-header "-o file"
 else
 	skip "mandoc not installed: shcap-lag.1 not linted"
 	skip "mandoc not installed: the SYNOPSIS of shcap-lag.1 not read"

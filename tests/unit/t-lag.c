@@ -193,11 +193,13 @@ static void check_errors(void)
 /* Helper for tests/t0410-lag.sh, not a test: "t-lag --write-moments OUT OMEGA" writes
  * /moments and /scene as shcap-moments would (shcap(5)), Ca 0.15, height 2, from the
  * series of check_cos2 (lag 0.13, D̂_peak 0.25, drift 3e-3, mean ΔN 1.5, 40 samples per
- * period, 6 periods); OMEGA 0 gives a steady series (D̂ → 0.3, drift 0.01, ΔN = 1 + t). */
+ * period, 6 periods), and a second deformation series /moments/d_rest = 0.02 + 0.1
+ * cos²(Ω (t − 0.21 T)) (peak 0.12, lag 0.21, for shcap-lag --deformation d_rest); OMEGA 0
+ * gives a steady series (D̂ → 0.3, d_rest → 0.2, drift 0.01, ΔN = 1 + t). */
 static int write_moments(const char *out, double om)
 {
 	struct sig g = { om, 0.05, 0.2, 0, 0, 2.0, 3e-3, 0.02, -0.01, 1.5, 0.4, -0.3, 0, 1 };
-	double *c = malloc(3 * NMAX * sizeof *c);
+	double *c = malloc(4 * NMAX * sizeof *c), *dr = c + 3 * NMAX;
 	shcap_h5 *f = NULL;
 	size_t n = 101, dims[2];
 	int st;
@@ -214,8 +216,11 @@ static int write_moments(const char *out, double om)
 			dn[i] = 1 + t[i];
 		}
 	}
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < n; i++) {
+		double cs = om > 0 ? cos(om * (t[i] - 0.21 * 2 * M_PI / om)) : 0;
 		c[3 * i] = 0.1 * t[i], c[3 * i + 1] = h[i], c[3 * i + 2] = 0;
+		dr[i] = om > 0 ? 0.02 + 0.1 * cs * cs : 0.2 - 0.1 * exp(-t[i]);
+	}
 	dims[0] = n, dims[1] = 3;
 	if (!(st = shcap_h5_create(out, &f)) && !(st = shcap_h5_mkgroup(f, "/scene")) &&
 	    !(st = shcap_h5_set_double(f, "/scene", "ca", 0.15, "1")) &&
@@ -223,6 +228,7 @@ static int write_moments(const char *out, double om)
 	    !(st = shcap_h5_set_double(f, "/scene", "height", 2, "a")) &&
 	    !(st = shcap_h5_write_doubles(f, "/moments/t", 1, dims, t, "1/gamma_max")) &&
 	    !(st = shcap_h5_write_doubles(f, "/moments/d_hat", 1, dims, d, "1")) &&
+	    !(st = shcap_h5_write_doubles(f, "/moments/d_rest", 1, dims, dr, "1")) &&
 	    !(st = shcap_h5_write_doubles(f, "/moments/dN", 1, dims, dn, "1")) &&
 	    !(st = shcap_h5_write_doubles(f, "/moments/centroid", 2, dims, c, "a")) &&
 	    !(st = shcap_h5_set_double(f, "/moments", "ca", 0.15, "1")) &&
