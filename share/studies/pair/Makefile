@@ -58,7 +58,8 @@ DYS_OSC  ?= 0.5 1 1.5
 NPER     ?= 4
 # the degree check: the same cases again at p = 16
 P_CHECK  ?= 16
-CHECKS   ?= duo_ca0.15_om0_hinf_dy0.5_x5 duo_ca0.15_om0_h2_dy0.5_x5 duo_ca0.15_om0.3333_hinf_dy1.5_x3_n4
+CHECKS   ?= duo_ca0.15_om0_hinf_dy0.5_x5_p12 duo_ca0.15_om0_h2_dy0.5_x5_p12 duo_ca0.15_om0.3333_hinf_dy1.5_x3_p12_n4
+LONGER   ?=
 else
 P        ?= 8
 CAS      ?= 0.02 0.05 0.15 0.3
@@ -92,7 +93,12 @@ HS_OSC   ?= inf 2
 DYS_OSC  ?= 1.5
 NPER     ?= 2
 P_CHECK  ?= 12
-CHECKS   ?= duo_ca0.15_om0_hinf_dy0.5_x5 duo_ca0.15_om0.3333_hinf_dy1.5_x3_n2
+CHECKS   ?= duo_ca0.15_om0_hinf_dy0.5_x5_p8 duo_ca0.15_om0.3333_hinf_dy1.5_x3_p8_n2 \
+            duo_ca0.02_om0_hinf_dy1.5_x5_p8_tol1e-5_st1.05
+# Is the drift per period a transient?  A few oscillating pairs over four periods (the
+# drift then over the last three).
+LONGER   ?= duo_ca0.15_om1.6667_hinf_dy1.5_x3_p8_n4 duo_ca0.15_om0.3333_hinf_dy1.5_x3_p8_n4_st1.05 \
+            duo_ca0.02_om0.3333_hinf_dy1.5_x3_p8_n4_tol1e-5_st1.05
 endif
 RESULTS  ?= results-$(SET)
 
@@ -132,10 +138,10 @@ PAIRS_P  = $(if $(PRE),$(foreach d,$(DYS),$(foreach c,$(PRE_CAS),duo_ca$(c)_om0_
            $(foreach d,$(DYS_OSC),$(foreach w,$(PRE_OMS),$(foreach c,$(PRE_CAS_OSC),\
              duo_ca$(c)_om$(w)_hinf_dy$(d)_x$(X_OSC)_p$(P)_n$(NPER)$(call tolp,$(c))_st$(PRE)))))
 # the degree check: a few pairs again at P_CHECK (their name's p says which)
-PAIRS_C  = $(foreach c,$(CHECKS),$(patsubst %_x5,%_x5_p$(P_CHECK),$(patsubst %_x3_n$(NPER),%_x3_p$(P_CHECK)_n$(NPER),$(c)))) \
-           $(foreach c,$(CHECKS),$(patsubst %_x5,%_x5_p$(P),$(patsubst %_x3_n$(NPER),%_x3_p$(P)_n$(NPER),$(c))))
+# (CHECKS are names at p = P; their twins at P_CHECK replace the name's p)
+PAIRS_C  = $(CHECKS) $(foreach c,$(CHECKS),$(patsubst %_,%,$(subst _p$(P)_,_p$(P_CHECK)_,$(c)_))) $(LONGER)
 # (in this order: the pairs, their lone capsules, then the degree check)
-CASES    = $(PAIRS_S) $(PAIRS_O) $(ONES_S) $(ONES_O) $(filter-out $(PAIRS_S) $(PAIRS_O),$(PAIRS_C)) $(PAIRS_P)
+CASES    = $(PAIRS_S) $(PAIRS_O) $(ONES_S) $(ONES_O) $(PAIRS_P) $(filter-out $(PAIRS_S) $(PAIRS_O) $(PAIRS_P),$(PAIRS_C))
 
 comma := ,
 # shcap-mesh of a case: a pair by two --at, a lone capsule by its height

@@ -1,5 +1,5 @@
 #!/bin/sh
-# analyse.sh OUT RESULTS TE_ONE NPER CASE...: the pair study's tables RESULTS/steady.tsv
+# analyse.sh OUT RESULTS TE_ONE NPER CASE... (NPER: the periods of a case whose name has none): the pair study's tables RESULTS/steady.tsv
 # and RESULTS/oscillating.tsv, one line per pair case (duo_...) whose moments table
 # OUT/tsv/CASE.tsv is there (pair.awk says what each column is).  Near the wall each
 # pair is read with the tables of its two lone capsules (one_..., the heights of body 1
@@ -17,21 +17,22 @@ printf 'case\tca\tomega\th\tdy0\tx\tamplitude\texcursion\tdrift_x\tdrift_y\tdrif
 kv() { echo "$2" | tr _ '\n' | sed -n "s/^$1\([0-9.inf]*\)\$/\1/p" | head -n 1; }
 for c in "$@"; do
 	[ -f "$out/tsv/$c.tsv" ] || continue
-	ca=$(kv ca "$c") om=$(kv om "$c") h=$(kv h "$c") dy=$(kv dy "$c") p=$(kv p "$c")
+	ca=$(kv ca "$c") om=$(kv om "$c") h=$(kv h "$c") dy=$(kv dy "$c") p=$(kv p "$c") n=$(kv n "$c")
+	n=${n:-$nper}
 	lam=$(echo "$c" | sed -n 's/.*\(_lam[0-9.]*\)$/\1/p')
 	tk=$(echo "$c" | sed -n 's/.*\(_tol[0-9.e-]*\).*/\1/p')$(echo "$c" | sed -n 's/.*\(_vd[0-9.]*\).*/\1/p')$(echo "$c" | sed -n 's/.*\(_st[0-9.]*\).*/\1/p')
 	l1=/dev/null l2=/dev/null
 	if [ "$h" != inf ]; then
 		lo=$(awk -v h="$h" -v d="$dy" 'BEGIN { printf "%g", h - d / 2 }')
 		hi=$(awk -v h="$h" -v d="$dy" 'BEGIN { printf "%g", h + d / 2 }')
-		if [ "$om" = 0 ]; then tail=te$te; else tail=n$nper; fi
+		if [ "$om" = 0 ]; then tail=te$te; else tail=n$n; fi
 		f1=$out/tsv/one_ca${ca}_om${om}_h${lo}_p${p}_$tail$tk$lam.tsv
 		f2=$out/tsv/one_ca${ca}_om${om}_h${hi}_p${p}_$tail$tk$lam.tsv
 		[ -f "$f1" ] && l1=$f1
 		[ -f "$f2" ] && l2=$f2
 	fi
 	if [ "$om" = 0 ]; then t=steady; else t=oscillating; fi
-	awk -F'\t' -v name="$c" -v nper="$nper" -f "$here/pair.awk" "$out/tsv/$c.tsv" "$l1" "$l2" \
+	awk -F'\t' -v name="$c" -v nper="$n" -f "$here/pair.awk" "$out/tsv/$c.tsv" "$l1" "$l2" \
 		>> "$res/$t.tsv.tmp" || echo "analyse.sh: $c: left out" >&2
 done
 # sorted by lambda (in the name), height, offset, amplitude, Ca

@@ -51,7 +51,7 @@ share, body 1 / body 2".
 EOF
 awk -F'\t' -v p="$P" "$H"'FNR == 1 { f++ } f == 1 { vd[$1] = $8; next } FNR > 1 && isp($1, p) {
 	printf "| %s | %s | %s | %s | %s | %s (%s) | %s | %s | %s |\n", $2, st($1), hname($3), $4, pm($9, $10), g($11, "%.4f"), g($12, "%.1f"),
-	       g($14, "%.3f"), ($20 ~ /nan/) ? "–" : sprintf("%+.4f / %+.4f ± %.1g", $20, $21, $17), ($1 in vd) ? vd[$1] : "–"
+	       g($14, "%.3f"), ($20 ~ /nan/) ? "–" : sprintf("%+.4f / %+.4f", $20, $21) (known($17) ? sprintf(" ± %.1g", $17) : ""), ($1 in vd) ? vd[$1] : "–"
 }' "$C" "$S"
 cat <<EOF
 
@@ -150,7 +150,7 @@ END {
 			if (rev && hi == "–") lo = A[k, a]
 			if (!rev && hi == "–") hi = A[k, a]
 		}
-		printf "- Ca %s, %s, Δy₀ = %s, inflation %s: reversible up to 1/Ω = %s, not from %s (drift per period by amplitude:", w[1], hname(w[2]), w[3], w[4], lo, hi
+		printf "- Ca %s, %s, Δy₀ = %s, inflation %s: reversible up to 1/Ω = %s, not from %s (drift per period by amplitude:", w[1], hname(w[2]), w[3], w[4], g(lo, "%.3g"), g(hi, "%.3g")
 		for (a = 1; a <= n[k]; a++) printf " %.3g: %s;", A[k, a], pm(D[k, a], E[k, a])
 		printf ")\n"
 	}

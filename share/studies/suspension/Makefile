@@ -105,7 +105,8 @@ figures: $(FIGS)
 $(RESULTS)/lift-height.png: $(RESULTS)/bodies.tsv $(HERE)/lift.gp | check-gnuplot
 	@$(GNUPLOT) -e "tsv='$<'; single='$(SINGLE)'; out='$@'; style='$(GPDIR)/shcap.gp'" $(HERE)/lift.gp
 	@echo "wrote $@"
-$(RESULTS)/spread-time.png $(RESULTS)/stress-time.png: $(RESULTS)/cases.tsv $(HERE)/series.gp | check-gnuplot
+$(RESULTS)/stress-time.png: $(RESULTS)/spread-time.png ;
+$(RESULTS)/spread-time.png: $(RESULTS)/cases.tsv $(HERE)/series.gp | check-gnuplot
 	@$(GNUPLOT) -e "out='$(RESULTS)/spread-time.png'; dir='$(RESULTS)/series'; cases='$(shell for c in $(CASES); do [ -f $(RESULTS)/series/$$c.tsv ] && printf '%s ' $$c; done)'; \
 	  out1='$(RESULTS)/spread-time.png'; out2='$(RESULTS)/stress-time.png'; style='$(GPDIR)/shcap.gp'" $(HERE)/series.gp
 	@echo "wrote $(RESULTS)/spread-time.png $(RESULTS)/stress-time.png"
