@@ -7,21 +7,26 @@ width = 1000; height = 440
 load style
 # an error bar that is not there (nan: the run had no complete estimate) draws as 0
 err(k) = strcol(k) eq "nan" ? 0 : column(k)
+# (not "missing": a row whose bar is nan still has its point)
+unset datafile missing
 set multiplot layout 1, 2
 set logscale x
 set xrange [0.3:12]
+set yrange [*:*]
 set xlabel "strain amplitude 1/Ω"
 set ylabel "drift of r_y per period (a)"
-set key top left
+set key below
 isp(s) = strstrt(s . "_", "_p" . p . "_") > 0
 pr(s) = strstrt(s, "_st") > 0
 sel(c, h, d) = (isp(strcol(1)) && !pr(strcol(1)) && abs(column(2) - c) < 1e-9 && strcol(4) eq h && abs(column(5) - d) < 1e-9) ? column(7) : NaN
 selp(c, d) = (isp(strcol(1)) && pr(strcol(1)) && abs(column(2) - c) < 1e-9 && abs(column(5) - d) < 1e-9) ? column(7) : NaN
 set title "unbounded"
-plot for [c in cas] for [d in dys] tsv u (sel(c + 0, "inf", d + 0)):10:(err(11)) w yerrorlines lw 1.5 t "Ca " . c . ", offset " . d, \
-     for [c in pcas] for [d in dys] tsv u (selp(c + 0, d + 0)):10:(err(11)) w yerrorlines lw 1.5 dt 2 t "Ca " . c . ", offset " . d . ", inflated", \
+ii = 0
+plot for [c in cas] for [d in dys] tsv u (sel(c + 0, "inf", d + 0)):10:(err(11)) w yerrorbars lw 1.5 lc (ii = ii + 1) t "Ca " . c . ", offset " . d, \
+     for [c in pcas] for [d in dys] tsv u (selp(c + 0, d + 0)):10:(err(11)) w yerrorbars lw 1.5 lc (ii = ii + 1) t "Ca " . c . ", offset " . d . ", inflated", \
      0 w l ls 9 notitle
 set title "H = " . h1 . ", less the lone capsules' lift"
-plot for [c in cas] for [d in dys] tsv u (sel(c + 0, h1, d + 0)):17:(err(11)) w yerrorlines lw 1.5 t "Ca " . c . ", offset " . d, \
+ii = 0
+plot for [c in cas] for [d in dys] tsv u (sel(c + 0, h1, d + 0)):17:(err(11)) w yerrorbars lw 1.5 lc (ii = ii + 1) t "Ca " . c . ", offset " . d, \
      0 w l ls 9 notitle
 unset multiplot

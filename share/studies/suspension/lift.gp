@@ -5,6 +5,8 @@
 load style
 # an error bar that is not there (nan: the run had no complete estimate) draws as 0
 err(k) = strcol(k) eq "nan" ? 0 : column(k)
+# (not "missing": a row whose bar is nan still has its point)
+unset datafile missing
 set xlabel "starting height h0 / a"
 set ylabel "mean U_lat / (a γ̇max)"
 set key top right
