@@ -11,6 +11,8 @@
 #   make bending         the bending modulus KB = 0, 1e-3, 1e-2 and the shape, sphere or
 #                        red cell, at the paper's Omega, near the wall and at the paper's H,
 #                        stiff to large Ca (results-bending/)
+#   make rbc-by-p        the red cells of that axis with imex4 at p = 8 and 12
+#                        (results-rbc-p12/by-p.md)
 #   make GRID=full       the whole grid: p = 8, 16, 24 and every method (1728 cases;
 #                        meant for a cluster: make GRID=full slurm)
 #   make -j2 ...         two cases at a time, one thread each
@@ -70,7 +72,7 @@ SLURM_VARS    = GRID=$(GRID) TIMEOUT=$(TIMEOUT)
 SLURM_DIR     = $(OUT)/slurm-$(GRID)
 SLURM_TIME    = $(shell echo $$(( ($(TIMEOUT) + 120) / 60 )))
 
-.PHONY: all p16 lambda bending records refresh tables figures report clean distclean list
+.PHONY: all p16 lambda bending rbc-by-p records refresh tables figures report clean distclean list
 # A sample at p = 16 (12 cases, about 20 min with -j2): the extreme capillary numbers
 # near the wall and unbounded, at the paper's frequency; into results-p16/.
 p16:
@@ -104,6 +106,17 @@ BEND_VARS = KB_S="0 1e-3 1e-2" SH_S="sphere rbc" CA_S="0.005 0.15 1.2" OM_S=1.66
 BEND_EXCLUDE ?= $(call case,0.005,1.6667,1.2,8,$(TOL),rkf45,$(NPER),$(TE))
 bending:
 	@$(MAKE) --no-print-directory -k $(BEND_VARS) SNIPPET_CMD="make -C share/studies/stability bending" all
+# rbc-by-p: the red cells of the bending axis with imex4 at p = 8 and p = 12 (issue 24:
+# which p each needs), a timeout no case reaches so that a loaded machine cannot cut one
+# short; results-rbc-p8/, results-rbc-p12/ and results-rbc-p12/by-p.md.
+RBCP_VARS = KB_S="0 1e-3 1e-2" SH_S=rbc CA_S="0.005 0.15 1.2" OM_S=1.6667 H_S="1.2 2 inf" \
+  METHOD_S=imex4 TIMEOUT=3600
+rbc-by-p:
+	@$(MAKE) --no-print-directory -k $(RBCP_VARS) P_S=8 RESULTS=results-rbc-p8 records tables
+	@$(MAKE) --no-print-directory -k $(RBCP_VARS) P_S=12 RESULTS=results-rbc-p12 records tables
+	@sh $(HERE)/rbc-by-p.sh results-rbc-p8/stability.tsv results-rbc-p12/stability.tsv \
+	  > results-rbc-p12/by-p.md
+	@echo "wrote results-rbc-p12/by-p.md"
 SNIPPET_CMD ?= make -C share/studies/stability$(if $(filter full,$(GRID)), GRID=full)
 # (records first: study.mk's bare .SECONDARY makes every record a secondary file, which
 # make does not remake for stability.tsv when the table is newer than the records it
