@@ -41,6 +41,7 @@ struct shcap_bie {
 	int status;           /* of the operator inside a solve */
 	long solves, iters;
 	int most;
+	double bnorm;         /* the last solve's right-hand side, its norm */
 	SUNContext ctx;
 	N_Vector x, rhs;
 	SUNLinearSolver ls;
@@ -319,7 +320,7 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 		shcap_sht_analyse(e->sht, b + k * np, rhs + k * nc);
 	for (size_t i = 0; i < 3 * nc; i++)
 		bnorm += rhs[i] * rhs[i];
-	bnorm = sqrt(bnorm);
+	e->bnorm = bnorm = sqrt(bnorm);
 	if (!isfinite(bnorm))
 		return shcap_error(SHCAP_ENUMERIC, "non-finite right-hand side of the integral "
 		                   "equation");
@@ -366,6 +367,7 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 }
 
 void shcap_bie_hold_start(shcap_bie *e, int on) { e->hold = on != 0; }
+double shcap_bie_rhs_norm(const shcap_bie *e) { return e->bnorm; }
 
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest)
 {

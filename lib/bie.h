@@ -49,6 +49,10 @@ void shcap_bie_hold_start(shcap_bie *e, int on);
  * SHCAP_EINVAL before any solve, SHCAP_ENOMEM, SHCAP_ENUMERIC (a singular operator). */
 int shcap_bie_precondition(shcap_bie *e);
 
+/* The norm of the last solve's right-hand side b, as the stopping test measures it (the
+ * L² norm of its coefficients); 0 before any. */
+double shcap_bie_rhs_norm(const shcap_bie *e);
+
 /* Iterations so far: solves, their total GMRES iterations, and the most in one solve. */
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest);
 

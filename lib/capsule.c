@@ -52,6 +52,8 @@ struct shcap_capsule {
 	shcap_bie *bie;
 	double solve_tol;
 	double *ndS, *ndl, *b;
+	int level, begun; /* the rung of the last load, its single layer in u (membrane_begin) */
+	double shear;     /* and the shear rate it was begun for */
 	int gravity;      /* scene.gravity is not zero: the hydrostatic load (add_gravity) */
 	long evals;
 	char terms[96];   /* shcap_capsule_terms */
@@ -346,9 +348,11 @@ static void add_gravity(shcap_capsule *c, const double *x_coef)
 	}
 }
 
-/* The viscosity contrast: solve u − κ A u = 2/(1+λ) (u_sl + g y e_x) (bie.h) with the
- * single layer u_sl = c->u at the nodes of degree p+1, into ut (3 x ncoef(p+1)). */
-static int solve_contrast(shcap_capsule *c, int l, double g, double *ut)
+/* The viscosity contrast: solve u − κ A u = 2/(1+λ) (u_sl + g y e_x + w) (bie.h) with the
+ * single layer u_sl = c->u at the nodes of degree p+1 and w, when given, the other
+ * bodies' terms at those nodes (shcap_capsule_velocity_finish), into ut
+ * (3 x ncoef(p+1)). */
+static int solve_contrast(shcap_capsule *c, int l, double g, const double *w, double *ut)
 {
 	const size_t np = shcap_sht_npoints(c->sht_p), nct = shcap_sht_ncoef(c->p + 1);
 	const double lam = c->scene.lambda, *y = c->b;
@@ -358,22 +362,26 @@ static int solve_contrast(shcap_capsule *c, int l, double g, double *ut)
 	for (int k = 0; k < 3; k++)
 		for (size_t i = 0; i < np; i++)
 			c->b[k * np + i] = 2 / (1 + lam) * (c->u[k * np + i] + (k == 0 ? g * y[i] : 0));
+	if (w) /* apart, so that a body alone computes what it always did, bit for bit */
+		for (size_t i = 0; i < 3 * np; i++)
+			c->b[i] += 2 / (1 + lam) * w[i];
 	return shcap_bie_solve(c->bie, c->stokes[l], c->xt, normal_on_level(c, l), c->b,
 	                       c->solve_tol, ut);
 }
 
-/* The velocity of the membrane's points in the background shear g y e_x: with λ = 1 the
- * single layer alone, the background flow left to the caller (exact in coefficients);
- * with a contrast the integral equation's solution, background flow included. */
-static int membrane_velocity(shcap_capsule *c, double g, const double *x_coef, double *u_coef)
+/* The first part of the membrane's velocity in the background shear g y e_x: the load
+ * at x_coef and its single layer c->u on the nodes of degree p+1, the rung in c->level
+ * and g in c->shear for the second part. */
+static int membrane_begin(shcap_capsule *c, double g, const double *x_coef)
 {
 	size_t nq = shcap_sht_npoints(c->sht_q), np = shcap_sht_npoints(c->sht_p), i;
 	size_t ncp = shcap_sht_ncoef(c->p), nct = shcap_sht_ncoef(c->p + 1);
-	double scale = 1 / c->scene.ca, *ut = c->xt + 3 * nct;
+	double scale = 1 / c->scene.ca;
 	const double *fdS;
 	int st, l;
 
 	c->evals++;
+	c->begun = 0;
 	st = shcap_membrane_load(c->mem, x_coef, c->f, c->dS);
 	if (!st && c->bend) /* the Helfrich load adds to the membrane's (bending.h) */
 		st = shcap_bending_add_load(c->bend, x_coef, c->f);
@@ -397,8 +405,22 @@ static int membrane_velocity(shcap_capsule *c, double g, const double *x_coef, d
 		return st;
 	for (i = 0; i < 3 * np; i++)
 		c->u[i] *= scale;
+	c->level = l, c->shear = g, c->begun = 1;
+	return 0;
+}
+
+/* The second part: with λ = 1 the single layer alone, the background flow left to the
+ * caller (exact in coefficients); with a contrast the integral equation's solution,
+ * background flow and w (may be NULL) included. */
+static int membrane_finish(shcap_capsule *c, const double *w, double *u_coef)
+{
+	size_t np = shcap_sht_npoints(c->sht_p), i;
+	size_t ncp = shcap_sht_ncoef(c->p), nct = shcap_sht_ncoef(c->p + 1);
+	double *ut = c->xt + 3 * nct;
+	int st;
+
 	if (c->bie) {
-		if ((st = solve_contrast(c, l, g, ut)))
+		if ((st = solve_contrast(c, c->level, c->shear, w, ut)))
 			return st;
 		for (int k = 0; k < 3; k++)
 			shcap_sht_resize(c->p + 1, ut + k * nct, c->p, u_coef + k * ncp);
@@ -412,6 +434,37 @@ static int membrane_velocity(shcap_capsule *c, double g, const double *x_coef, d
 		if (!isfinite(u_coef[i]))
 			return shcap_error(SHCAP_ENUMERIC, "non-finite membrane velocity");
 	return 0;
+}
+
+/* The velocity of the membrane's points in the background shear g y e_x: with λ = 1 the
+ * single layer alone, the background flow left to the caller (exact in coefficients);
+ * with a contrast the integral equation's solution, background flow included. */
+static int membrane_velocity(shcap_capsule *c, double g, const double *x_coef, double *u_coef)
+{
+	int st = membrane_begin(c, g, x_coef);
+
+	return st ? st : membrane_finish(c, NULL, u_coef);
+}
+
+int shcap_capsule_velocity_begin(shcap_capsule *c, double t, const double *x_coef)
+{
+	if (!c->bie)
+		return shcap_error(SHCAP_EINVAL, "the velocity in two parts is for a viscosity "
+		                   "ratio lambda != 1");
+	return membrane_begin(c, shcap_scene_shear(&c->scene, t), x_coef);
+}
+
+int shcap_capsule_velocity_finish(shcap_capsule *c, const double *w, double *u_coef,
+                                  double *bnorm)
+{
+	int st;
+
+	if (!c->bie || !c->begun)
+		return shcap_error(SHCAP_EINVAL, "no velocity begun (lambda != 1) to finish");
+	st = membrane_finish(c, w, u_coef);
+	if (!st && bnorm)
+		*bnorm = shcap_bie_rhs_norm(c->bie);
+	return st;
 }
 
 int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, double *u_coef)

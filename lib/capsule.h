@@ -71,6 +71,18 @@ int shcap_capsule_quad_levels(const shcap_capsule *c, int *degree, long *evals);
 /* dx/dt at time t: u_coef (3 x (p+1)^2) from the position x_coef (3 x (p+1)^2).
  * Returns 0, or SHCAP_ENUMERIC when the surface degenerates or a value is not finite. */
 int shcap_capsule_velocity(shcap_capsule *c, double t, const double *x_coef, double *u_coef);
+/* With lambda != 1, the velocity of a body among others in two parts (bodies.c): _begin
+ * evaluates the load at x_coef and its single layer at time t (as _velocity does);
+ * _finish then solves the integral equation with w (3 x (p+2)(2p+4): the nodes of the
+ * degree p + 1 grid, sht.h, component-major; NULL for none) added to the background
+ * flow, u − κ A u = 2/(1+λ) (u_inf + u_sl + w), into u_coef as _velocity would, and
+ * *bnorm (may be NULL) the norm of that right-hand side as its stopping test measures it
+ * (shcap_bie_rhs_norm). _finish may be called again on the same load with another w.
+ * _velocity is _begin and _finish with w NULL, bit for bit. SHCAP_EINVAL for lambda = 1,
+ * or _finish without a _begin since the last evaluation. */
+int shcap_capsule_velocity_begin(shcap_capsule *c, double t, const double *x_coef);
+int shcap_capsule_velocity_finish(shcap_capsule *c, const double *w, double *u_coef,
+                                  double *bnorm);
 /* The same without the background flow: the velocity the membrane load induces. */
 int shcap_capsule_elastic_velocity(shcap_capsule *c, const double *x_coef, double *u_coef);
 

@@ -14,15 +14,25 @@
  * quadrature envelope) up to 4q (rules 0 .. nplain - 1), then the
  * near-singular rule (rule nplain). */
 static const int ladder[] = { 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384 };
+
+/* A double layer takes the plain rule the single layer would at a tenth of the
+ * tolerance: its kernel falls one power of the distance faster and the envelope of
+ * shcap_kernelsum_degree (measured on single layers) misses it by about 4 (t-pair-double-
+ * layer: a rigid density's layer, zero exactly, 4.0e-6 of 8 pi |v| at tol 1e-6 and gap 1 a
+ * on a sphere with the single layer's degree; 8.2e-7 with this factor, 1.3e-7 with
+ * 0.01 at about 10 % more nodes). */
+#define DL_TOL_FACTOR 0.1
 enum { LADDER = sizeof ladder / sizeof *ladder, PLAIN = SHCAP_PAIRS_RULES_MAX - 1 };
 
-/* A plain rule: the source's surface and load on the grid of degree deg, point-major. */
+/* A plain rule: the source's surface and load (or double-layer density) on the grid of
+ * degree deg, point-major. */
 struct plain {
 	int deg, built;         /* built for the bound source */
 	shcap_sht *sht;         /* allocated on first use */
-	double *y, *force;      /* 3 n each: positions, g dOmega at the nodes */
+	double *y, *force;      /* 3 n each: positions, g dOmega (or n dS) at the nodes */
+	double *dens;           /* 3 n: the double layer's density v at the nodes */
 	double *cx, *cg;        /* ncoef(deg): a component resized */
-	double *grid;           /* npoints(deg) */
+	double *grid, *gt, *gp; /* npoints(deg) each: a field and its derivatives */
 };
 
 struct shcap_pairs {
@@ -33,9 +43,15 @@ struct shcap_pairs {
 	struct plain rule[PLAIN];
 	shcap_nearsing *ns;     /* allocated on first near target */
 	int ns_bound;
-	/* the bound source */
+	/* the bound source; dl: its double layer of the density v_coef (degree vdeg),
+	 * on the fine grid mu = n dS/dOmega and v resized to q (3 ncoef(q) each) for the
+	 * near-singular rule, made on its first use */
 	const double *x_coef;
 	struct shcap_capsule_load load;
+	int dl, vdeg, mu_made;
+	const double *v_coef;
+	shcap_sht *sht_q;
+	double *mu, *vq, *fq;   /* 3 ncoef(q) each, scratch 15 npoints(q) + 3 ncoef(q) */
 	double centre[3], radius, spacing;
 	double e[SHCAP_SHT_PMAX + 1];   /* the load's energy in each degree n <= q */
 	/* per call: each target's rule, gathered targets and their velocities */
@@ -78,6 +94,8 @@ void shcap_pairs_free(shcap_pairs *pp)
 	for (int l = 0; l < pp->nplain; l++)
 		plain_free(&pp->rule[l]);
 	shcap_nearsing_free(pp->ns);
+	shcap_sht_free(pp->sht_q);
+	free(pp->mu);
 	free(pp->which);
 	free(pp->xt);
 	free(pp);
@@ -114,16 +132,19 @@ void shcap_pairs_counts(const shcap_pairs *pp, long counts[SHCAP_PAIRS_RULES_MAX
 	memcpy(counts, pp->counts, sizeof pp->counts);
 }
 
-/* The bound load's energy sum_k sum_m g_nm^2 in each degree n. */
+/* The bound load's (or double-layer density's) energy sum_k sum_m g_nm^2 in each
+ * degree n. */
 static void spectrum(shcap_pairs *pp)
 {
-	const size_t ncq = shcap_sht_ncoef(pp->q);
+	const int deg = pp->dl ? pp->vdeg : pp->q;
+	const size_t nc = shcap_sht_ncoef(deg);
+	const double *g = pp->dl ? pp->v_coef : pp->load.g_coef;
 
 	for (int n = 0; n <= pp->q; n++) {
 		pp->e[n] = 0;
-		for (int k = 0; k < 3; k++)
+		for (int k = 0; k < 3 && n <= deg; k++)
 			for (size_t i = shcap_sht_ncoef(n - 1); i < shcap_sht_ncoef(n); i++)
-				pp->e[n] += pp->load.g_coef[k * ncq + i] * pp->load.g_coef[k * ncq + i];
+				pp->e[n] += g[k * nc + i] * g[k * nc + i];
 	}
 }
 
@@ -154,6 +175,7 @@ int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
 		return shcap_error(SHCAP_EINVAL, "pair term: load of degree %d, expected %d",
 		                   load->q, pp->q);
 	pp->x_coef = x_coef, pp->load = *load, pp->ns_bound = 0;
+	pp->dl = 0, pp->v_coef = NULL, pp->mu_made = 0;
 	for (int l = 0; l < pp->nplain; l++)
 		pp->rule[l].built = 0;
 	spectrum(pp);
@@ -171,8 +193,55 @@ int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
 	return 0;
 }
 
+int shcap_pairs_bind_double_layer(shcap_pairs *pp, const double *x_coef,
+                                  const struct shcap_capsule_load *load,
+                                  const double *v_coef, int vdeg)
+{
+	int st;
+
+	if (vdeg < 0 || vdeg > pp->q || !v_coef)
+		return shcap_error(SHCAP_EINVAL, "pair term: a double-layer density of degree %d "
+		                   "(at most %d)", vdeg, pp->q);
+	if ((st = shcap_pairs_bind(pp, x_coef, load)))
+		return st;
+	pp->dl = 1, pp->v_coef = v_coef, pp->vdeg = vdeg;
+	spectrum(pp);
+	return 0;
+}
+
+/* dS/dOmega n = (X_theta x X_phi)/sin(theta) at the nodes of sht from the surface's
+ * coefficients c (3 ncoef(deg), the degree of sht): into nd (3 n, point-major when pm,
+ * else component-major), the positions into y (the same layout), gt and gp 6 n scratch. */
+static void area_normal(shcap_sht *sht, const double *c, size_t nc, int pm, double *y,
+                        double *nd, double *gt, double *gp)
+{
+	const size_t n = shcap_sht_npoints(sht);
+	const int nlon = shcap_sht_nlon(sht);
+	const double *st = shcap_sht_sin_theta(sht);
+
+	for (int k = 0; k < 3; k++)
+		shcap_sht_synthesise_grad(sht, c + k * nc, gt + 2 * k * n, gt + (2 * k + 1) * n,
+		                          gp + k * n);
+	for (size_t i = 0; i < n; i++) {
+		const double s = st[i / nlon];
+		double xt[3], xp[3], N[3];
+		for (int k = 0; k < 3; k++)
+			xt[k] = gt[(2 * k + 1) * n + i], xp[k] = gp[k * n + i];
+		N[0] = xt[1] * xp[2] - xt[2] * xp[1];
+		N[1] = xt[2] * xp[0] - xt[0] * xp[2];
+		N[2] = xt[0] * xp[1] - xt[1] * xp[0];
+		for (int k = 0; k < 3; k++) {
+			nd[pm ? 3 * i + k : k * n + i] = N[k] / s;
+			y[pm ? 3 * i + k : k * n + i] = gt[2 * k * n + i];
+		}
+	}
+}
+
 /* Rule l's source arrays for the bound body: the surface (degree p) and the load
- * (degree q) resized to degree deg and put on its grid, g times the area weight. */
+ * (degree q) resized to degree deg and put on its grid, g times the area weight; for a
+ * double layer the surface's own n dS there (that of the surface resized: a closed
+ * surface, so that a rigid density's layer vanishes outside to the quadrature's error)
+ * and the density resized. */
 static int plain_build(shcap_pairs *pp, struct plain *r)
 {
 	const int d = r->deg;
@@ -185,12 +254,30 @@ static int plain_build(shcap_pairs *pp, struct plain *r)
 		if (!(r->sht = shcap_sht_alloc(d)))
 			return SHCAP_ENOMEM;
 		n = shcap_sht_npoints(r->sht);
-		if (!(r->y = malloc((6 * n + 2 * ncd + n) * sizeof *r->y)))
+		if (!(r->y = malloc((9 * n + 6 * ncd + 10 * n) * sizeof *r->y)))
 			return shcap_error(SHCAP_ENOMEM, "no memory for the pair term's degree %d", d);
-		r->force = r->y + 3 * n, r->cx = r->force + 3 * n, r->cg = r->cx + ncd;
-		r->grid = r->cg + ncd;
+		r->force = r->y + 3 * n, r->dens = r->force + 3 * n, r->cx = r->dens + 3 * n;
+		r->cg = r->cx + 3 * ncd, r->grid = r->cg + 3 * ncd, r->gt = r->grid + n;
+		r->gp = r->gt + 6 * n;
 	}
 	n = shcap_sht_npoints(r->sht), nlon = shcap_sht_nlon(r->sht);
+	if (pp->dl) {
+		const size_t ncv = shcap_sht_ncoef(pp->vdeg);
+		for (int k = 0; k < 3; k++)
+			shcap_sht_resize(pp->p, pp->x_coef + k * ncp, d, r->cx + k * ncd);
+		area_normal(r->sht, r->cx, ncd, 1, r->y, r->force, r->gt, r->gp);
+		for (size_t i = 0; i < n; i++)
+			for (int k = 0; k < 3; k++)
+				r->force[3 * i + k] *= shcap_sht_area_weight(r->sht, (int)(i / nlon));
+		for (int k = 0; k < 3; k++) {
+			shcap_sht_resize(pp->vdeg, pp->v_coef + k * ncv, d, r->cg);
+			shcap_sht_synthesise(r->sht, r->cg, r->grid);
+			for (size_t i = 0; i < n; i++)
+				r->dens[3 * i + k] = r->grid[i];
+		}
+		r->built = 1;
+		return 0;
+	}
 	for (int k = 0; k < 3; k++) {
 		shcap_sht_resize(pp->p, pp->x_coef + k * ncp, d, r->cx);
 		shcap_sht_synthesise(r->sht, r->cx, r->grid);
@@ -221,12 +308,44 @@ static int grow(shcap_pairs *pp, size_t m)
 	return 0;
 }
 
+/* For the near-singular rule of a double layer: mu = n dS/dOmega of the surface and the
+ * density v, both as coefficients of degree q (mu of a degree-p surface has degree
+ * 2p - 1 at most, within q = 2p, the fine degree's default). */
+static int make_mu(shcap_pairs *pp)
+{
+	const int q = pp->q;
+	const size_t ncq = shcap_sht_ncoef(q), ncp = shcap_sht_ncoef(pp->p);
+	const size_t ncv = shcap_sht_ncoef(pp->vdeg);
+	size_t nq;
+	double *y, *nd, *g, *cx;
+
+	if (!pp->sht_q && !(pp->sht_q = shcap_sht_alloc(q)))
+		return SHCAP_ENOMEM;
+	nq = shcap_sht_npoints(pp->sht_q);
+	if (!pp->mu && !(pp->mu = malloc((9 * ncq + 15 * nq) * sizeof *pp->mu)))
+		return shcap_error(SHCAP_ENOMEM, "no memory for the pair term's double layer");
+	pp->vq = pp->mu + 3 * ncq, pp->fq = pp->vq + 3 * ncq;
+	y = pp->fq, nd = y + 3 * nq, g = nd + 3 * nq, cx = g + 9 * nq;
+	for (int k = 0; k < 3; k++)
+		shcap_sht_resize(pp->p, pp->x_coef + k * ncp, q, cx + k * ncq);
+	area_normal(pp->sht_q, cx, ncq, 0, y, nd, g, g + 6 * nq);
+	for (int k = 0; k < 3; k++) {
+		shcap_sht_analyse(pp->sht_q, nd + k * nq, pp->mu + k * ncq);
+		shcap_sht_resize(pp->vdeg, pp->v_coef + k * ncv, q, pp->vq + k * ncq);
+	}
+	pp->mu_made = 1;
+	return 0;
+}
+
 static int bind_near(shcap_pairs *pp)
 {
 	if (!pp->ns && !(pp->ns = shcap_nearsing_alloc(pp->p, pp->q, 0, 0)))
 		return SHCAP_ENOMEM;
 	if (!pp->ns_bound) {
-		int s = shcap_nearsing_bind(pp->ns, pp->x_coef, pp->load.g_coef, NULL, NULL);
+		int s = pp->dl && !pp->mu_made ? make_mu(pp) : 0;
+		if (!s)
+			s = pp->dl ? shcap_nearsing_bind(pp->ns, pp->x_coef, NULL, pp->mu, pp->vq)
+			           : shcap_nearsing_bind(pp->ns, pp->x_coef, pp->load.g_coef, NULL, NULL);
 		if (s)
 			return s;
 		pp->ns_bound = 1;
@@ -290,7 +409,8 @@ static int classify(shcap_pairs *pp, size_t m, const double *x0, double *gap)
 			                   -d);
 		}
 		/* the quadrature's degree and the load's truncation, both within tol */
-		need = shcap_kernelsum_degree(d, pp->radius, pp->tol, pp->rule[0].deg);
+		need = shcap_kernelsum_degree(d, pp->radius, pp->dl ? DL_TOL_FACTOR * pp->tol : pp->tol,
+		                              pp->rule[0].deg);
 		need = fmax(need, truncation_degree(pp, d));
 		while (l < pp->nplain && pp->rule[l].deg < need)
 			l++;
@@ -322,7 +442,11 @@ static int sum_rule(shcap_pairs *pp, int l, size_t m, const double *x0, double s
 		struct shcap_kernelsum_sources src = { 0 };
 		if (!r->built && (s = plain_build(pp, r)))
 			return s;
-		src.n = shcap_sht_npoints(r->sht), src.y = r->y, src.force = r->force;
+		src.n = shcap_sht_npoints(r->sht), src.y = r->y;
+		if (pp->dl)
+			src.dl_normal = r->force, src.dl_density = r->dens;
+		else
+			src.force = r->force;
 		s = shcap_kernelsum_velocity(&src, k, pp->xt, pp->wall ? SHCAP_KERNELSUM_WALL : 0,
 		                             pp->tol, pp->ut);
 		if (s)

@@ -37,6 +37,18 @@ int shcap_pairs_set_tol(shcap_pairs *pp, double tol);
 int shcap_pairs_bind(shcap_pairs *pp, const double *x_coef,
                      const struct shcap_capsule_load *load);
 
+/* The source's double layer for the later _add calls, in place of its single layer:
+ * u += scale * int D(x0, X; n dS/dOmega) v dOmega (green.h, no 1/(8 pi); the caller passes
+ * scale = (1 - lambda)/(8 pi)), v_coef (3 (vdeg+1)^2, vdeg <= q) the density, read, not
+ * copied; x_coef and load as _bind (the load for the distances, its force unused). The
+ * rules are chosen as for the single layer, the density's energy in place of the load's;
+ * the plain rules take the n dS of the surface resized to their degree (a closed surface,
+ * on which a rigid density's layer vanishes outside: the check of t-pairs), the
+ * near-singular rule n dS/dOmega of degree q. */
+int shcap_pairs_bind_double_layer(shcap_pairs *pp, const double *x_coef,
+                                  const struct shcap_capsule_load *load,
+                                  const double *v_coef, int vdeg);
+
 /* u[3m] += scale times the source's velocity at the m targets x0[3m] (point after
  * point); *gap (may be NULL) the smallest signed distance of a target to the source
  * surface, accurate (to the nearest point) where it is below two node spacings.
