@@ -325,10 +325,6 @@ static shcap_h5 *open_files(struct options *o, int argc, char **argv, shcap_mesh
 		tool_refuse(in ? shcap_h5_name(in) : o->out, "--estimate needs a mesh of degree p "
 		            ">= %d (its companion is at max(4, p/2)); this one has p = %d",
 		            SHCAP_ESTIMATE_PMIN, (*mesh)->p);
-	if ((*mesh)->nbody > 1 && o->par.scene.lambda != 1)
-		tool_refuse(in ? shcap_h5_name(in) : o->out, "--lambda %g: several bodies (%d) "
-		            "with a viscosity ratio other than 1 are not supported yet",
-		            o->par.scene.lambda, (*mesh)->nbody);
 	if ((st = shcap_params_check(&o->par)))
 		tool_die(SHCAP_EFORMAT, in ? shcap_h5_name(in) : o->out, NULL);
 	/* refuse a mismatched resume before the history records it: options that contradict

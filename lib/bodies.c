@@ -23,6 +23,14 @@ struct shcap_bodies {
 	double *xt, *ut;       /* 3 nt per body, point-major: targets and their pair velocity */
 	double *grid, *coef;   /* nt, ncoef(p + 1): one component */
 	double scale;          /* 1/(8 pi Ca) */
+	/* a viscosity contrast (lambda != 1) only: the coupled equation (solve_coupled) */
+	int contrast, have_dl;
+	double lambda, dl_scale; /* (1 - lambda)/(8 pi) */
+	double *wsl, *dl, *dln;  /* 3 nt per body, point-major: the others' single layers,
+	                          * double layers used and of the new iterate */
+	double *w;               /* 3 nt, component-major: one body's external velocity */
+	long coupled, sweeps;
+	int most;
 	double gap_min, gap;
 	int pair[2];
 	long evals;
@@ -50,10 +58,6 @@ static int alloc_pairs(shcap_bodies *b, int q, const struct shcap_scene *scene)
 {
 	size_t nct = shcap_sht_ncoef(b->p + 1);
 
-	if (scene->lambda != 1)
-		return shcap_error(SHCAP_EINVAL, "several bodies with a viscosity ratio lambda != 1 "
-		                   "are not supported yet (the other bodies' double layers would "
-		                   "enter each body's integral equation)");
 	if (!(b->pairs = shcap_pairs_alloc(b->p, q, scene->wall, SHCAP_BODIES_PAIR_TOL)) ||
 	    !(b->sht_t = shcap_sht_alloc(b->p + 1)))
 		return SHCAP_ENOMEM;
@@ -63,7 +67,16 @@ static int alloc_pairs(shcap_bodies *b, int q, const struct shcap_scene *scene)
 	b->ut = b->xt + 3 * b->nt * b->n, b->grid = b->ut + 3 * b->nt * b->n;
 	b->coef = b->grid + b->nt;
 	b->scale = 1 / (8 * M_PI * scene->ca);
-	snprintf(b->terms, sizeof b->terms, "%s pair-interaction", shcap_capsule_terms(b->cap[0]));
+	if (scene->lambda != 1) {
+		const size_t m = 3 * b->nt * (size_t)b->n;
+		if (!(b->wsl = malloc((3 * m + 3 * b->nt) * sizeof *b->wsl)))
+			return shcap_error(SHCAP_ENOMEM, "no memory for the coupled equation");
+		b->dl = b->wsl + m, b->dln = b->dl + m, b->w = b->dln + m;
+		b->contrast = 1, b->lambda = scene->lambda;
+		b->dl_scale = (1 - scene->lambda) / (8 * M_PI);
+	}
+	snprintf(b->terms, sizeof b->terms, "%s pair-interaction%s", shcap_capsule_terms(b->cap[0]),
+	         b->contrast ? " pair-double-layer" : "");
 	return 0;
 }
 
@@ -108,6 +121,7 @@ void shcap_bodies_free(shcap_bodies *b)
 	shcap_pairs_free(b->pairs);
 	shcap_sht_free(b->sht_t);
 	free(b->xt);
+	free(b->wsl);
 	free(b);
 }
 
@@ -226,8 +240,118 @@ static int add_pair_terms(shcap_bodies *b, const double *x, double *u)
 	return st;
 }
 
-/* Each capsule's own velocity, the others' terms added; with motion, a drop's
- * parameterisation motion formed from the sum. */
+/* out (3 nt per body, point-major) = the single layers (dl 0) or the double layers of
+ * the densities u (the set's velocities, degree p) of every body at every other's
+ * targets; scale included. */
+static int pair_layers(shcap_bodies *b, const double *x, const double *u, int dl,
+                       double *out)
+{
+	const size_t blk = 3 * b->ncp;
+	struct shcap_capsule_load load;
+	int st = 0;
+
+	memset(out, 0, 3 * b->nt * (size_t)b->n * sizeof *out);
+	for (int j = 0; j < b->n && !st; j++) {
+		if ((st = shcap_capsule_last_load(b->cap[j], &load)) ||
+		    (st = dl ? shcap_pairs_bind_double_layer(b->pairs, x + blk * j, &load,
+		                                             u + blk * j, b->p)
+		             : shcap_pairs_bind(b->pairs, x + blk * j, &load)))
+			break;
+		for (int i = 0; i < b->n && !st; i++)
+			if (i != j)
+				st = shcap_pairs_add(b->pairs, b->nt, b->xt + 3 * b->nt * i,
+				                     dl ? b->dl_scale : b->scale, out + 3 * b->nt * i, NULL);
+	}
+	return st;
+}
+
+/* The squared norm of the coefficients (degree p + 1, as the integral equation's
+ * stopping test measures its right-hand side) of c times the difference of two fields
+ * of body i's targets (point-major). */
+static double diff_norm2(shcap_bodies *b, const double *a, const double *d, double c)
+{
+	const size_t nct = shcap_sht_ncoef(b->p + 1);
+	double sum = 0;
+
+	for (int k = 0; k < 3; k++) {
+		for (size_t t = 0; t < b->nt; t++)
+			b->grid[t] = c * (a[3 * t + k] - d[3 * t + k]);
+		shcap_sht_analyse(b->sht_t, b->grid, b->coef);
+		for (size_t i = 0; i < nct; i++)
+			sum += b->coef[i] * b->coef[i];
+	}
+	return sum;
+}
+
+/* The velocities u of all bodies with a viscosity contrast: on every S_i
+ *     (1+lambda)/2 u_i - (1-lambda)/(8 pi) sum_j int_{S_j} D u_j dS
+ *         = u_inf + sum_j 1/(8 pi Ca) int_{S_j} G f_j dS,
+ * each capsule's own equation (its self terms, bie.h) with the others' single layers
+ * and double layers as its external velocity w_i, by block Jacobi sweeps: every body
+ * solves with the others' double layers of the last sweep, then those of the new
+ * velocities are evaluated. A sweep's coupled residual is what the new double layers
+ * change in the right-hand sides, 2/(1+lambda) |dl_new - dl|, the GMRES residual of each
+ * body's own solve aside; the sweeps stop when it is within the bodies' GMRES tolerance
+ * of the right-hand sides' norm (bodies.h). The first sweep of an evaluation starts from
+ * the double layers of the last one (zero at first): the warm start. */
+static int solve_coupled(shcap_bodies *b, double t, const double *x, double *u)
+{
+	const size_t blk = 3 * b->ncp, m = 3 * b->nt;
+	const double c = 2 / (1 + b->lambda);
+	double tol = shcap_capsule_solve_tol(b->cap[0]), r2 = 0, b2 = 0;
+	int st = 0, it;
+
+	for (int i = 0; i < b->n && !st; i++)
+		st = shcap_capsule_velocity_begin(b->cap[i], t, x + blk * i);
+	for (int i = 0; i < b->n; i++)
+		place_targets(b, i, x);
+	if (st || (st = pair_layers(b, x, NULL, 0, b->wsl)))
+		return st;
+	if (!b->have_dl)
+		memset(b->dl, 0, m * (size_t)b->n * sizeof *b->dl);
+	for (it = 1; it <= SHCAP_BODIES_SWEEPS_MAX; it++) {
+		double *tmp;
+		r2 = b2 = 0;
+		for (int i = 0; i < b->n && !st; i++) {
+			const double *ws = b->wsl + m * i, *dl = b->dl + m * i;
+			double bn;
+			for (int k = 0; k < 3; k++)
+				for (size_t n = 0; n < b->nt; n++)
+					b->w[k * b->nt + n] = ws[3 * n + k] + dl[3 * n + k];
+			st = shcap_capsule_velocity_finish(b->cap[i], b->w, u + blk * i, &bn);
+			b2 += bn * bn;
+		}
+		if (st || (st = pair_layers(b, x, u, 1, b->dln)))
+			break;
+		for (int i = 0; i < b->n; i++)
+			r2 += diff_norm2(b, b->dln + m * i, b->dl + m * i, c);
+		tmp = b->dl, b->dl = b->dln, b->dln = tmp; /* the new iterate's, for the next */
+		b->have_dl = 1;
+		if (!isfinite(r2))
+			return shcap_error(SHCAP_ENUMERIC, "non-finite double layer of the bodies");
+		if (r2 <= tol * tol * b2)
+			break;
+	}
+	if (st)
+		return st;
+	b->coupled++, b->sweeps += it > SHCAP_BODIES_SWEEPS_MAX ? it - 1 : it;
+	if (it > b->most)
+		b->most = it > SHCAP_BODIES_SWEEPS_MAX ? it - 1 : it;
+	if (it > SHCAP_BODIES_SWEEPS_MAX)
+		return shcap_error(SHCAP_ENUMERIC, "the coupled equation of the bodies did not "
+		                   "converge in %d sweeps (residual %.3g of %.3g wanted)",
+		                   SHCAP_BODIES_SWEEPS_MAX, sqrt(r2), tol * sqrt(b2));
+	return 0;
+}
+
+void shcap_bodies_sweeps(const shcap_bodies *b, long *solves, long *total, int *largest)
+{
+	*solves = b->coupled, *total = b->sweeps, *largest = b->most;
+}
+
+/* Each capsule's own velocity, the others' terms added (with a viscosity contrast, the
+ * coupled equation solved); with motion, a drop's parameterisation motion formed from
+ * the sum. */
 static int evaluate(shcap_bodies *b, double t, const double *x, double *u, int motion)
 {
 	const size_t blk = 3 * b->ncp;
@@ -239,9 +363,11 @@ static int evaluate(shcap_bodies *b, double t, const double *x, double *u, int m
 	b->evals++;
 	if ((st = check_contact(b, x)))
 		return st;
-	for (int i = 0; i < b->n && !st; i++)
+	if (b->contrast)
+		st = solve_coupled(b, t, x, u);
+	for (int i = 0; i < b->n && !st && !b->contrast; i++)
 		st = shcap_capsule_velocity(b->cap[i], t, x + blk * i, u + blk * i);
-	if (!st)
+	if (!st && !b->contrast)
 		st = add_pair_terms(b, x, u);
 	for (int i = 0; i < b->n && !st && motion; i++)
 		st = shcap_capsule_project_motion(b->cap[i], u + blk * i);

@@ -6,8 +6,15 @@
  * state of the set is the bodies' states one after another, 3 (p+1)^2 coefficients each.
  * One body is the capsule itself: every call goes straight to it, nothing else is
  * allocated or evaluated, and its results are the capsule's bit for bit.
- * Not yet with a viscosity contrast (lambda != 1) for N > 1: the double layers of the
- * other bodies would enter each body's integral equation (refused at _alloc). */
+ * With a viscosity contrast (lambda != 1) the velocities solve the second-kind equation
+ * of all bodies together: on every S_i
+ *     (1+lambda)/2 u_i - (1-lambda)/(8 pi) sum_j int_{S_j} D(x0, X; n) u_j dS_j
+ *         = u_inf + sum_j 1/(8 pi Ca) int_{S_j} G(x0, X) f_j dS_j
+ * (green.h's D, principal value for j = i), the self terms each capsule's (bie.h), the
+ * others' single and double layers (pairs.h) its external velocity
+ * (shcap_capsule_velocity_finish), by block Jacobi sweeps (bodies.c) until the coupled
+ * residual is within the capsules' GMRES tolerance (shcap_capsule_set_solve_tol) of
+ * the right-hand side. */
 #ifndef SHCAP_BODIES_H
 #define SHCAP_BODIES_H
 
@@ -60,7 +67,14 @@ double shcap_bodies_gap(const shcap_bodies *b, int pair[2]);
  * near-singular: 6" (the rules used, pairs.h); "" for one body. */
 void shcap_bodies_pair_rules(const shcap_bodies *b, char *buf, size_t len);
 
-/* The terms evaluated: the capsules', and "pair-interaction" for N > 1. */
+/* With a viscosity contrast and N > 1: the coupled solves so far (one an evaluation),
+ * their sweeps in all and the most in one (all 0 otherwise). A solve that has not
+ * converged in SHCAP_BODIES_SWEEPS_MAX sweeps fails with SHCAP_ENUMERIC. */
+#define SHCAP_BODIES_SWEEPS_MAX 60
+void shcap_bodies_sweeps(const shcap_bodies *b, long *solves, long *total, int *largest);
+
+/* The terms evaluated: the capsules', "pair-interaction" for N > 1 and
+ * "pair-double-layer" for N > 1 with lambda != 1. */
 const char *shcap_bodies_terms(const shcap_bodies *b);
 
 #endif

@@ -29,6 +29,8 @@ void shcap_capsule_free(shcap_capsule *c);
 #define SHCAP_CAPSULE_SOLVE_TOL 1e-6
 /* Set that tolerance, 0 < tol < 1 (SHCAP_EINVAL otherwise; ignored for lambda = 1). */
 int shcap_capsule_set_solve_tol(shcap_capsule *c, double tol);
+/* That tolerance (0 for lambda = 1). */
+double shcap_capsule_solve_tol(const shcap_capsule *c);
 /* on != 0: every later solve of that equation starts from the solution of the last
  * one so far instead of the one before it, so that an evaluation's result does not
  * depend on the evaluations in between (no effect for lambda = 1); 0: the default. */

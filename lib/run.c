@@ -117,6 +117,10 @@ static int write_record(shcap_h5 *f, const struct shcap_scene *scene,
 	                  (st = shcap_h5_set_int(f, g, "iterations", r->iterations, NULL)) ||
 	                  (st = shcap_h5_set_int(f, g, "iterations_max", r->iterations_max, NULL))))
 		return st;
+	/* several bodies with lambda != 1: the coupled equation's sweeps */
+	if (r->sweeps && ((st = shcap_h5_set_int(f, g, "sweeps", r->sweeps, NULL)) ||
+	                  (st = shcap_h5_set_int(f, g, "sweeps_max", r->sweeps_max, NULL))))
+		return st;
 	return shcap_h5_flush(f);
 }
 
@@ -522,6 +526,13 @@ static void report_leg(const struct leg *L, struct shcap_run_report *report)
 	if (L->bodies && L->nbody > 1) {
 		report->bodies = L->nbody, report->gap_min = L->gap_min;
 		shcap_bodies_pair_rules(L->bodies, report->pair_rules, sizeof report->pair_rules);
+		{
+			long solves, sweeps;
+			int most;
+			shcap_bodies_sweeps(L->bodies, &solves, &sweeps, &most);
+			report->sweeps += sweeps;
+			report->sweeps_max = most > report->sweeps_max ? most : report->sweeps_max;
+		}
 	}
 	report->t = L->t_stored;
 	report->outputs = L->n;

@@ -37,6 +37,8 @@ struct shcap_run_report {
 	long solves;         /* integral-equation solves (lambda != 1), GMRES iterations */
 	long iterations;     /* in all and the most in one solve; 0 for lambda = 1 */
 	int iterations_max;
+	long sweeps;         /* several bodies with lambda != 1: the coupled solves' block */
+	int sweeps_max;      /* Jacobi sweeps in all and the most in one (bodies.h) */
 	/* with an estimate (par->estimate): the companion's steps, evaluations, wall time
 	 * (in wall_seconds too) and outcome ("complete" or why not) */
 	int estimate_degree;

@@ -5,7 +5,8 @@
 # --contact-gap with exit 3, naming the pair, its states kept and none closer than the
 # gap; a pair run killed and resumed is the uninterrupted run bit for bit; --estimate;
 # the ingredients compose with two bodies (drops, no wall, no flow, bending, gravity,
-# red cells); lambda != 1 refused. TAP on stdout.
+# red cells); with lambda != 1 the coupled equation (capsules, drops, red cells with
+# bending, no wall), its sweeps recorded. TAP on stdout.
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 . "$top/tests/lib.sh"
@@ -95,8 +96,23 @@ compose "bending" "single-layer blake-image neo-hookean helfrich pair-interactio
 	--ca 0.1 --bending 0.01
 compose "red cells, Skalak" "single-layer blake-image skalak pair-interaction" rbc.h5 \
 	--ca 0.1 --law skalak
-if exits_with 2 "viscosity ratio" "$step" -q --ca 0.1 --lambda 5 --t-end 0.1 -o l.h5 pair.h5
-then ok "two bodies with --lambda 5: refused (exit 2), not yet supported"
-else nok "two bodies with --lambda 5 refused" "$(cat log)"; fi
+# ---- a viscosity contrast: the coupled equation of both bodies ----
+compose "capsules, lambda 5" \
+	"single-layer double-layer blake-image neo-hookean pair-interaction pair-double-layer" \
+	pair.h5 --ca 0.1 --lambda 5
+if [ "$(attr x.h5 /run/sweeps)" -ge "$(attr x.h5 /run/rhs_evals)" ] &&
+   [ "$(attr x.h5 /run/solves)" -ge "$(( 2 * $(attr x.h5 /run/sweeps) ))" ]; then
+	ok "lambda 5: /run@sweeps $(attr x.h5 /run/sweeps) for $(attr x.h5 /run/rhs_evals) \
+evaluations (at most $(attr x.h5 /run/sweeps_max) in one), a solve per body a sweep"
+else nok "lambda 5: /run@sweeps" "$(attr x.h5 /run/sweeps)" "$(attr x.h5 /run/solves)"; fi
+compose "drops, lambda 0.2" \
+	"single-layer double-layer blake-image tension pair-interaction pair-double-layer" \
+	pair.h5 --ca 0.1 --law tension --lambda 0.2
+compose "red cells, Skalak, bending, lambda 5" "single-layer double-layer blake-image \
+skalak helfrich pair-interaction pair-double-layer" rbc.h5 --ca 0.1 --law skalak \
+	--bending 0.01 --lambda 5
+compose "no wall, lambda 5" \
+	"single-layer double-layer neo-hookean pair-interaction pair-double-layer" pair.h5 \
+	--ca 0.1 --no-wall --lambda 5
 echo "1..$n"
 [ "$failed" -eq 0 ]

@@ -8,6 +8,8 @@
  *    bodies themselves (beyond it the direct sum's N^2 dominates: where a fast
  *    multipole method behind lib/kernelsum.h would pay).
  * 3. One period of 16 capsules (4 x 4 lattice) at p = 8 in the paper's scene.
+ * 4. The pair of 1. against one capsule with a viscosity ratio lambda = 5 at p = 8: the
+ *    coupled equation of both bodies (block Jacobi sweeps) against one body's.
  * Wall and CPU seconds; on a loaded machine read the ratios, measured in one run. */
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +28,7 @@
 
 static const struct shcap_scene paper = { .ca = 0.15, .omega = 5.0 / 3, .wall = 1,
                                           .lambda = 1 };
+static struct shcap_scene scene = { .ca = 0.15, .omega = 5.0 / 3, .wall = 1, .lambda = 1 };
 
 /* n unit spheres at the centres c[3n] as states and references. */
 static shcap_bodies *spheres(int n, int p, const double *c, double **x)
@@ -40,7 +43,7 @@ static shcap_bodies *spheres(int n, int p, const double *c, double **x)
 		xi[0] = c[3 * i] * sqrt(4 * M_PI);
 		xi[2 * nb / 3] = c[3 * i + 2] * sqrt(4 * M_PI);
 	}
-	b = shcap_bodies_alloc(n, p, 2 * p, *x, &paper);
+	b = shcap_bodies_alloc(n, p, 2 * p, *x, &scene);
 	if (b)
 		shcap_bodies_set_quad_tol(b, 1e-5);
 	return b;
@@ -167,7 +170,30 @@ static void suspension(void)
 		printf("  %ld steps %ld evaluations %.1f s wall %.1f s CPU\n", s, e, w, cpu);
 }
 
-/* No argument: all three; "pair", "cost" or "suspension": that part alone. */
+/* One period of the pair against one capsule at lambda 5, p 8. */
+static void contrast(void)
+{
+	const double one[3] = { 0, 2, 0 }, two[6] = { -2, 2, 0, 2, 2, 0 };
+	double w1, c1, w2, c2;
+	long s1, e1, s2, e2;
+
+	scene.lambda = 5;
+	printf("bench-bodies: one period of the paper's scene with lambda 5, p 8, imex4, "
+	       "tol 1e-5\n");
+	if (period(1, 8, one, &w1, &c1, &s1, &e1) || period(2, 8, two, &w2, &c2, &s2, &e2)) {
+		printf("  failed\n");
+		scene.lambda = 1;
+		return;
+	}
+	scene.lambda = 1;
+	printf("  one capsule:           %4ld steps %5ld evaluations %7.2f s wall %7.2f s CPU\n",
+	       s1, e1, w1, c1);
+	printf("  a pair 4 a apart:      %4ld steps %5ld evaluations %7.2f s wall %7.2f s CPU\n",
+	       s2, e2, w2, c2);
+	printf("  ratio pair / one: %.2f wall, %.2f CPU\n", w2 / w1, c2 / c1);
+}
+
+/* No argument: all four; "pair", "cost", "suspension" or "lambda": that part alone. */
 int main(int argc, char **argv)
 {
 	const char *part = argc > 1 ? argv[1] : "";
@@ -179,5 +205,7 @@ int main(int argc, char **argv)
 		cost_against_n();
 	if (!*part || !strcmp(part, "suspension"))
 		suspension();
+	if (!*part || !strcmp(part, "lambda"))
+		contrast();
 	return 0;
 }

@@ -116,6 +116,49 @@ static double layer(const double ax[3], int wall, int rigid, double gap, int rul
 	return ref ? err / big : err / (8 * M_PI * vmax);
 }
 
+/* The layer of the straining density v = E (x - c) on the unit sphere against the single
+ * layer of its traction 2 E n (the reciprocal theorem for the linear flow E x inside,
+ * whose stress is 2 E: outside, int D v dS = int G (2 E n) dS, green.h), E the strain of
+ * the shear y e_x: the double layer's size and sign, which a rigid density cannot show.
+ * Targets on a sphere at the gap, the automatic rules for both. Relative difference. */
+static double reciprocal(double gap, int wall)
+{
+	const double c0[3] = { 0, 1.6, 0 }, c1[3] = { 2 + gap, 1.6, 0 };
+	const size_t nc = shcap_sht_ncoef(P), ncq = shcap_sht_ncoef(Q);
+	struct shcap_scene scene = { .ca = 0.1, .wall = wall, .lambda = 1 };
+	double *x = ellipsoid_coef(P, (double[3]){ 1, 1, 1 }, c0), *v = calloc(3 * nc, sizeof *v);
+	double *g = calloc(3 * ncq, sizeof *g), *u0 = malloc(3 * nc * sizeof *u0), *xt, *ud, *us;
+	shcap_capsule *cap = shcap_capsule_alloc(P, Q, x, &scene);
+	shcap_pairs *pp = shcap_pairs_alloc(P, Q, wall, 1e-8);
+	struct shcap_capsule_load load;
+	double err = 0, big = 0;
+	size_t nt;
+
+	xt = targets((double[3]){ 1, 1, 1 }, c1, &nt);
+	ud = calloc(3 * nt, sizeof *ud), us = calloc(3 * nt, sizeof *us);
+	for (int k = 0; k < 2; k++) /* E (x - c) = ((y - c_y)/2, (x - c_x)/2, 0) */
+		for (size_t i = 0; i < nc; i++) {
+			v[k * nc + i] = 0.5 * (x[(1 - k) * nc + i] - (i ? 0 : 2 * sqrt(M_PI) * c0[1 - k]));
+			g[k * ncq + i] = 2 * v[k * nc + i]; /* 2 E n dS/dOmega, n = x - c, dS = dOmega */
+		}
+	if (!cap || shcap_capsule_velocity(cap, 0, x, u0) || shcap_capsule_last_load(cap, &load))
+		err = INFINITY;
+	load.g_coef = g;
+	if (isfinite(err) && (shcap_pairs_bind(pp, x, &load) ||
+	                      shcap_pairs_add(pp, nt, xt, 1, us, NULL) ||
+	                      shcap_pairs_bind_double_layer(pp, x, &load, v, P) ||
+	                      shcap_pairs_add(pp, nt, xt, 1, ud, NULL)))
+		err = INFINITY;
+	for (size_t t = 0; t < 3 * nt && isfinite(err); t++) {
+		err = fmax(err, fabs(ud[t] - us[t]));
+		big = fmax(big, fabs(us[t]));
+	}
+	shcap_capsule_free(cap);
+	shcap_pairs_free(pp);
+	free(x), free(v), free(g), free(u0), free(xt), free(ud), free(us);
+	return err / big;
+}
+
 int main(void)
 {
 	const double gaps[] = { 1, 0.1, 0.02 }, sphere[3] = { 1, 1, 1 };
@@ -149,6 +192,14 @@ int main(void)
 			/* measured 4.0e-7 to 1.57e-6 (free space, 1 a), tolerance 1e-6 */
 			ok(e < 4e-6, "straining density, %s, gap %g a: the automatic rule within "
 			   "%.2e of the near-singular one", w ? "wall" : "free space", gaps[i], e);
+		}
+	for (int w = 0; w < 2; w++)
+		for (int i = 0; i < 3; i++) {
+			double e = reciprocal(gaps[i], w);
+			printf("# straining density on a sphere, %s, gap %4.2f: double layer against "
+			       "the single layer of 2 E n: %.2e\n", w ? "wall" : "free space", gaps[i], e);
+			ok(e < 1e-6, "reciprocal theorem, %s, gap %g a: the layer of E (x - c) is the "
+			   "single layer of 2 E n to %.2e", w ? "wall" : "free space", gaps[i], e);
 		}
 	return done_testing();
 }
