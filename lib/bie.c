@@ -338,11 +338,9 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 	double flux_b, flux_v, xnorm = 0, delta;
 	int st, r, it;
 
-	if (x_coef) { /* NULL: the surface of the last solve (shcap_bie_solve_again) */
-		if ((st = shcap_stokes_double_layer_prepare(s, x_coef, ndS)))
-			return st;
-		geometry(e, x_coef);
-	}
+	if ((st = shcap_stokes_double_layer_prepare(s, x_coef, ndS)))
+		return st;
+	geometry(e, x_coef);
 	for (int k = 0; k < 3; k++)
 		shcap_sht_analyse(e->sht, b + k * np, rhs + k * nc);
 	for (size_t i = 0; i < 3 * nc; i++)
@@ -397,14 +395,6 @@ int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const d
 		u_coef[i] = x[i] - e->kappa / (1 + e->kappa) * e->c[i] -
 		            (flux_v - flux_b) * e->wcoef[i];
 	return 0;
-}
-
-int shcap_bie_solve_again(shcap_bie *e, shcap_stokes *s, const double *b, double tol,
-                          double *u_coef)
-{
-	if (!e->have_v || e->s != s)
-		return shcap_error(SHCAP_EINVAL, "no solve on this surface to repeat");
-	return shcap_bie_solve(e, s, NULL, NULL, b, tol, u_coef);
 }
 
 void shcap_bie_hold_start(shcap_bie *e, int on) { e->hold = on != 0; }

@@ -35,12 +35,6 @@ void shcap_bie_free(shcap_bie *e);
 int shcap_bie_solve(shcap_bie *e, shcap_stokes *s, const double *x_coef, const double *ndS,
                     const double *b, double tol, double *u_coef);
 
-/* The same on the surface of the last solve, with another right-hand side b: its double
- * layer and geometry as they were prepared (nothing of the surface computed again), s
- * the same handle, used since by nothing else. SHCAP_EINVAL without such a solve. */
-int shcap_bie_solve_again(shcap_bie *e, shcap_stokes *s, const double *b, double tol,
-                          double *u_coef);
-
 /* on != 0: every later solve starts from the last solution so far (and the change of
  * the right-hand side since it), not from the solve before it, so that its result does
  * not depend on which solves came in between (the columns of a dense operator measured

@@ -53,7 +53,6 @@ struct shcap_capsule {
 	double solve_tol;
 	double *ndS, *ndl, *b;
 	int level, begun; /* the rung of the last load, its single layer in u (membrane_begin) */
-	int solved;       /* its equation solved once: the double layer prepared for it */
 	double shear;     /* and the shear rate it was begun for */
 	int gravity;      /* scene.gravity is not zero: the hydrostatic load (add_gravity) */
 	long evals;
@@ -366,9 +365,6 @@ static int solve_contrast(shcap_capsule *c, int l, double g, const double *w, do
 	if (w) /* apart, so that a body alone computes what it always did, bit for bit */
 		for (size_t i = 0; i < 3 * np; i++)
 			c->b[i] += 2 / (1 + lam) * w[i];
-	if (c->solved) /* the same load again (shcap_capsule_velocity_finish) */
-		return shcap_bie_solve_again(c->bie, c->stokes[l], c->b, c->solve_tol, ut);
-	c->solved = 1;
 	return shcap_bie_solve(c->bie, c->stokes[l], c->xt, normal_on_level(c, l), c->b,
 	                       c->solve_tol, ut);
 }
@@ -385,7 +381,7 @@ static int membrane_begin(shcap_capsule *c, double g, const double *x_coef)
 	int st, l;
 
 	c->evals++;
-	c->begun = c->solved = 0;
+	c->begun = 0;
 	st = shcap_membrane_load(c->mem, x_coef, c->f, c->dS);
 	if (!st && c->bend) /* the Helfrich load adds to the membrane's (bending.h) */
 		st = shcap_bending_add_load(c->bend, x_coef, c->f);
