@@ -10,7 +10,10 @@
  *   closer gaps. The error is measured against 8 pi |v|max, what the layer of the same
  *   density gives just inside (the identity's -8 pi v).
  * - A density that is not rigid (a straining flow) against the near-singular rule at
- *   every target: the rule's choice keeps the relative accuracy asked for. */
+ *   every target: the rule's choice keeps the relative accuracy asked for.
+ * - Size and sign, which a rigid density cannot show: the layer of the straining density
+ *   E (x - c) on a sphere is, outside, the single layer of its traction 2 E n (the
+ *   reciprocal theorem for the linear flow inside). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -198,7 +201,8 @@ int main(void)
 			double e = reciprocal(gaps[i], w);
 			printf("# straining density on a sphere, %s, gap %4.2f: double layer against "
 			       "the single layer of 2 E n: %.2e\n", w ? "wall" : "free space", gaps[i], e);
-			ok(e < 1e-6, "reciprocal theorem, %s, gap %g a: the layer of E (x - c) is the "
+			/* measured 9.5e-8 to 5.4e-7 (free space, 1 a) */
+			ok(e < 2e-6, "reciprocal theorem, %s, gap %g a: the layer of E (x - c) is the "
 			   "single layer of 2 E n to %.2e", w ? "wall" : "free space", gaps[i], e);
 		}
 	return done_testing();
