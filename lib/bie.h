@@ -54,6 +54,10 @@ void shcap_bie_hold_start(shcap_bie *e, int on);
  * differences that want it (denseop.c, ε = 1e-7); not for anything farther away. */
 int shcap_bie_precondition(shcap_bie *e, int one_step);
 
+/* The norm of the last solve's right-hand side b, as the stopping test measures it (the
+ * L² norm of its coefficients); 0 before any. */
+double shcap_bie_rhs_norm(const shcap_bie *e);
+
 /* Iterations so far: solves, their total GMRES iterations, and the most in one solve. */
 void shcap_bie_iterations(const shcap_bie *e, long *solves, long *total, int *largest);
 
