@@ -955,7 +955,8 @@ int shcap_lag_estimate(const struct shcap_lag_input *in, const struct shcap_lag_
 	double F = 0;
 	int st;
 
-	*err = (struct shcap_lag_error){ in->measure, NAN, NAN, NAN, NAN, NAN };
+	*err = (struct shcap_lag_error){ "", NAN, NAN, NAN, NAN, NAN };
+	snprintf(err->measure, sizeof err->measure, "%s", in->measure);
 	if (!in->has_estimate)
 		return shcap_error(SHCAP_EINVAL, "no /moments/estimate");
 	for (size_t i = 0; i < in->series.n; i++)
@@ -982,7 +983,7 @@ static int write_error_in(const struct shcap_lag_error *err, const char *L, shca
 	char name[32];
 	int st;
 
-	snprintf(name, sizeof name, "%s_peak_err", err->measure ? err->measure : "d_hat");
+	snprintf(name, sizeof name, "%s_peak_err", *err->measure ? err->measure : "d_hat");
 	st = shcap_h5_set_double(out, L, name, err->d_hat_peak, "1");
 
 	if (!st) st = shcap_h5_set_double(out, L, "phase_lag_err", err->phase_lag, "1");

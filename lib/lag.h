@@ -180,7 +180,7 @@ int shcap_lag_write(shcap_h5 *f, const struct shcap_lag_input *in,
  * transient given), F the largest space factor over the outputs of the window
  * [t_start, t_end]. NaN where X is NaN. */
 struct shcap_lag_error {
-	const char *measure; /* the input's, naming MEASURE_peak_err (NULL: d_hat) */
+	char measure[16];   /* the input's (a copy), naming MEASURE_peak_err ("": d_hat) */
 	double factor;      /* F, the largest space factor in the window */
 	double d_hat_peak, phase_lag, u_lat_mean, dN_mean; /* units of X */
 };
