@@ -95,10 +95,7 @@ static void parse(int argc, char **argv, struct opts *o)
 		tool_usage("--skip-periods and --auto exclude each other");
 	if (o->tol_given && !o->par.auto_skip)
 		tool_usage("--tolerance applies to --auto only");
-	char word[32];
-	snprintf(word, sizeof word, " %s ", o->measure);
-	if (strlen(o->measure) > 16 || !strstr(" " SHCAP_LAG_MEASURES " ", word) ||
-	    strchr(o->measure, ' '))
+	if (!shcap_lag_measure_known(o->measure))
 		tool_usage("--deformation '%s': one of %s", o->measure, SHCAP_LAG_MEASURES);
 	if (o->out && !strcmp(o->out, "-"))
 		tool_usage("-o -: the table goes to standard output; name a file");

@@ -698,8 +698,7 @@ int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in)
 	return shcap_lag_read_measure(f, "d_hat", in);
 }
 
-/* Is m one of the words of SHCAP_LAG_MEASURES? */
-static int known_measure(const char *m)
+int shcap_lag_measure_known(const char *m)
 {
 	const char *w = SHCAP_LAG_MEASURES;
 	size_t k = strlen(m);
@@ -716,7 +715,7 @@ int shcap_lag_read_measure(shcap_h5 *f, const char *measure, struct shcap_lag_in
 	int st;
 
 	memset(in, 0, sizeof *in);
-	if (!known_measure(measure))
+	if (!shcap_lag_measure_known(measure))
 		return shcap_error(SHCAP_EINVAL, "no deformation measure '%s' (one of: %s)", measure,
 		                   SHCAP_LAG_MEASURES);
 	snprintf(in->measure, sizeof in->measure, "%s", measure);

@@ -140,6 +140,8 @@ struct shcap_lag_input {
  * exists. Returns 0 or a status (SHCAP_EFORMAT without /moments or omega, or for a
  * wrong shape), in holding nothing to free. */
 int shcap_lag_read(shcap_h5 *f, struct shcap_lag_input *in);
+/* Is m one of the words of SHCAP_LAG_MEASURES? 1 or 0. */
+int shcap_lag_measure_known(const char *m);
 /* The same with the deformation measure of that name in place of D^ (SHCAP_EINVAL for a
  * name not in SHCAP_LAG_MEASURES, SHCAP_EFORMAT for a file without its series). */
 int shcap_lag_read_measure(shcap_h5 *f, const char *measure, struct shcap_lag_input *in);

@@ -1296,9 +1296,10 @@ int shcap_moments_has_error(const struct shcap_moments_quantity *q)
 	return strcmp(q->name, "t") && strcmp(q->name, "gamma");
 }
 
-void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
-                         const struct shcap_moments *r, const struct shcap_moments *rs,
-                         const struct shcap_moments *rt, double *err)
+/* The estimate of quantity q from three records of one type (a body's moments or the
+ * suspension's totals), q->offset within them. */
+static void error_in(const struct shcap_moments_quantity *q, double factor, const void *r,
+                     const void *rs, const void *rt, double *err)
 {
 	for (int c = 0; c < q->ncomp; c++) {
 		size_t at = q->offset + c * sizeof(double);
@@ -1309,18 +1310,19 @@ void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
 	}
 }
 
+void shcap_moments_error(const struct shcap_moments_quantity *q, double factor,
+                         const struct shcap_moments *r, const struct shcap_moments *rs,
+                         const struct shcap_moments *rt, double *err)
+{
+	error_in(q, factor, r, rs, rt, err);
+}
+
 void shcap_moments_total_error(const struct shcap_moments_quantity *q, double factor,
                                const struct shcap_moments_total *r,
                                const struct shcap_moments_total *rs,
                                const struct shcap_moments_total *rt, double *err)
 {
-	for (int c = 0; c < q->ncomp; c++) {
-		size_t at = q->offset + c * sizeof(double);
-		double v = *(const double *)((const char *)r + at);
-		double vs = *(const double *)((const char *)rs + at);
-		double vt = *(const double *)((const char *)rt + at);
-		err[c] = shcap_estimate_error(v, vs, vt, factor);
-	}
+	error_in(q, factor, r, rs, rt, err);
 }
 
 /* The definition of NAME_err. */

@@ -194,4 +194,21 @@ TAP_UNUSED static double *ellipsoid_coef(int p, const double ax[3], const double
 	return x;
 }
 
+/* Two bodies of degree p, body after body in x (2 x 3 (p+1)^2 coefficients): max
+ * |x2_nm + (-1)^n x1_nm|, how far body 2 is from body 1 mirrored through the origin,
+ * degree by degree (t-bodies, t-bodies-contrast). */
+TAP_UNUSED static double point_asymmetry(int p, const double *x)
+{
+	const size_t ncp = shcap_sht_ncoef(p), nb = 3 * ncp;
+	double e = 0;
+
+	for (int k = 0; k < 3; k++)
+		for (int n = 0; n <= p; n++)
+			for (int m = -n; m <= n; m++) {
+				size_t i = k * ncp + shcap_sht_index(n, m);
+				e = fmax(e, fabs(x[nb + i] + (n % 2 ? -1 : 1) * x[i]));
+			}
+	return e;
+}
+
 #endif

@@ -196,21 +196,6 @@ static double far(double D)
 	return s ? INFINITY : sqrt(d / n);
 }
 
-/* max |x2_nm + (-1)^n x1_nm|: point symmetry about the origin, degree by degree. */
-static double point_asymmetry(const double *x)
-{
-	const size_t ncp = shcap_sht_ncoef(P), nb = 3 * ncp;
-	double e = 0;
-
-	for (int k = 0; k < 3; k++)
-		for (int n = 0; n <= P; n++)
-			for (int m = -n; m <= n; m++) {
-				size_t i = k * ncp + shcap_sht_index(n, m);
-				e = fmax(e, fabs(x[nb + i] + (n % 2 ? -1 : 1) * x[i]));
-			}
-	return e;
-}
-
 static void symmetry(void)
 {
 	struct shcap_scene sc = { .ca = 0.2, .wall = 0, .lambda = 5 };
@@ -224,9 +209,9 @@ static void symmetry(void)
 
 	for (size_t i = 0; i < 2 * nb; i++)
 		big = fmax(big, fabs(u[i]));
-	e = s ? INFINITY : point_asymmetry(u) / big;
+	e = s ? INFINITY : point_asymmetry(P, u) / big;
 	printf("# point-symmetric pair, lambda 5, unbounded shear: velocity asymmetry %.2e "
-	       "(shapes %.2e)\n", e, point_asymmetry(x));
+	       "(shapes %.2e)\n", e, point_asymmetry(P, x));
 	/* measured 3.4e-15, relative to the largest coefficient */
 	ok(e < 1e-12, "lambda 5: the velocities of a point-symmetric pair in unbounded shear "
 	   "are point-symmetric: %.2e", e);

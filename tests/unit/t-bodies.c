@@ -134,21 +134,6 @@ static double far_field(double D)
 	return sqrt(err / big);
 }
 
-/* max |x2_nm + (-1)^n x1_nm|: point symmetry about the origin, degree by degree. */
-static double point_asymmetry(const double *x)
-{
-	const size_t ncp = shcap_sht_ncoef(P), nb = 3 * ncp;
-	double e = 0;
-
-	for (int k = 0; k < 3; k++)
-		for (int n = 0; n <= P; n++)
-			for (int m = -n; m <= n; m++) {
-				size_t i = k * ncp + shcap_sht_index(n, m);
-				e = fmax(e, fabs(x[nb + i] + (n % 2 ? -1 : 1) * x[i]));
-			}
-	return e;
-}
-
 static void symmetry(void)
 {
 	struct shcap_scene sc = { .ca = 0.2, .wall = 0, .lambda = 1 };
@@ -165,7 +150,7 @@ static void symmetry(void)
 	ok(!s, "the point-symmetric pair in unbounded shear runs to t = 1 (%s)",
 	   s ? shcap_errmsg() : "ok");
 	/* measured 9.9e-14 (round-off over 1 time unit): the grids and rules are symmetric */
-	double e = s ? INFINITY : point_asymmetry(x);
+	double e = s ? INFINITY : point_asymmetry(P, x);
 	ok(e < 1e-12, "and stays point-symmetric about the origin: %.2e", e);
 	for (int i = 0; i < 2 && !s; i++) {
 		double v = shcap_capsule_volume(shcap_bodies_capsule(b, i), x + nb * i), F[3];
